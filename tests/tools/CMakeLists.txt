@@ -21,3 +21,17 @@ if("map" IN_LIST STRIDE_MODULES AND TARGET map-fuse AND TARGET map-score)
     MAP_FUSE_BINARY="$<TARGET_FILE:map-fuse>" MAP_SCORE_BINARY="$<TARGET_FILE:map-score>")
   add_dependencies(stride_test_tools_map map-fuse map-score)
 endif()
+
+# --robot with malformed and missing robot files, for every tool built in this tree that takes it.
+stride_add_gtest(NAME stride_test_tools_robot_flag SOURCES robot_flag_test.cpp)
+target_compile_definitions(stride_test_tools_robot_flag PRIVATE FRAMES_BINARY="$<TARGET_FILE:frames>")
+add_dependencies(stride_test_tools_robot_flag frames)
+foreach(tool simulate footholds com-plan wbc-step)
+  if(TARGET ${tool})
+    string(TOUPPER ${tool} macro)
+    string(REPLACE "-" "_" macro ${macro})
+    target_compile_definitions(stride_test_tools_robot_flag PRIVATE
+      ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+    add_dependencies(stride_test_tools_robot_flag ${tool})
+  endif()
+endforeach()
