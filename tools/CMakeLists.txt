@@ -7,7 +7,7 @@ endif()
 
 # The lib/ modules each tool needs besides common and io: a subset build (STRIDE_MODULES) skips
 # the tools whose modules it lacks instead of failing to link them.
-set(tool_modules_frames robot)
+set(tool_modules_frames robot report)
 set(tool_modules_simulate robot sim)
 set(tool_modules_map-fuse map)
 set(tool_modules_map-score map)

@@ -1,0 +1,354 @@
+// Checks every measure of the record evaluator on analytic records built frame by frame: known
+// velocities give the known vel_rms, a foot moving in contact the known slip, a dropping base
+// fell = true, a leg of a prismatic robot (hip-to-foot distance = 0.4 m + q exactly) the known
+// limit violations, a constant-acceleration plan the ZMP of the LIP formula, equal foot forces
+// the centre of the stance; success from simulate's Events and from a scenario's goal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "stride/io/frame_builder.hpp"
+#include "stride/report/record_report.hpp"
+#include "stride/robot/urdf_loader.hpp"
+
+namespace stride::report {
+namespace {
+
+// Four legs, each one prismatic joint at the hip pushing the foot down along -z: the foot
+// point is 0.4 m + q below the hip.
+std::string prismaticUrdf() {
+  std::string u = R"(<robot name="stilts">
+  <link name="base"><inertial><mass value="10"/><origin xyz="0 0 0"/>
+    <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
+  const char* legs[] = {"LF", "RF", "LH", "RH"};
+  const double x[] = {0.3, 0.3, -0.3, -0.3}, y[] = {0.2, -0.2, 0.2, -0.2};
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = legs[i];
+    u += "<joint name=\"" + n +
+         "_SLIDE\" type=\"prismatic\"><parent link=\"base\"/><child link=\"" + n +
+         "_leg\"/><origin xyz=\"" + std::to_string(x[i]) + " " + std::to_string(y[i]) +
+         " 0\"/><axis xyz=\"0 0 -1\"/><limit lower=\"-0.3\" upper=\"0.3\" effort=\"100\" "
+         "velocity=\"1\"/></joint>";
+    u += "<link name=\"" + n +
+         "_leg\"><inertial><mass value=\"1\"/><origin xyz=\"0 0 -0.2\"/>"
+         "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+         "</inertial></link>";
+    u += "<joint name=\"" + n + "_FOOT_FIXED\" type=\"fixed\"><parent link=\"" + n +
+         "_leg\"/><child link=\"" + n + "_FOOT\"/><origin xyz=\"0 0 -0.4\"/></joint>";
+    u += "<link name=\"" + n +
+         "_FOOT\"><inertial><mass value=\"0.1\"/><origin xyz=\"0 0 0\"/>"
+         "<inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+         "</inertial></link>";
+  }
+  return u + "</robot>";
+}
+
+constexpr const char* kConfig = "leg_extension: {d_min: 0.3, d_max: 0.5}\n";
+
+struct Foot {
+  bool contact = true;
+  Vector3 p = Vector3::Zero();
+  Vector3 f = Vector3(0, 0, 25);
+};
+
+class Record {
+ public:
+  io::FrameBuilder b;
+  std::vector<io::Frame> frames;
+  double rate = 100.0;  // Hz
+
+  void robotModel() {
+    auto& f = b.fbb();
+    const auto urdf = f.CreateString(prismaticUrdf());
+    const auto config = f.CreateString(kConfig);
+    frames.push_back(b.finish(fb::CreateRobotModel(f, 0, urdf, config), {0.0, 0, "simulate"}));
+  }
+  void state(std::uint64_t k, const Vector3& base, double yaw, const Vector3& w_v,
+             const std::vector<Foot>& feet, const std::vector<double>& q = {0, 0, 0, 0},
+             std::optional<double> compute_time = {}) {
+    auto& f = b.fbb();
+    std::vector<flatbuffers::Offset<fb::FootState>> fs;
+    for (const Foot& ft : feet) {
+      const fb::Vec3 p(ft.p.x(), ft.p.y(), ft.p.z());
+      const fb::Vec3 force =
+          ft.contact ? fb::Vec3(ft.f.x(), ft.f.y(), ft.f.z()) : fb::Vec3(0, 0, 0);
+      const fb::Vec3 n = ft.contact ? fb::Vec3(0, 0, 1) : fb::Vec3(0, 0, 0);
+      fs.push_back(fb::CreateFootState(f, ft.contact, &p, &force, &n));
+    }
+    const fb::Pose pose(fb::Vec3(base.x(), base.y(), base.z()),
+                        fb::Quat(std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)));
+    const fb::Twist twist(fb::Vec3(w_v.x(), w_v.y(), w_v.z()), fb::Vec3(0, 0, 0));
+    const auto qv = f.CreateVector(q);
+    const auto zero = f.CreateVector(std::vector<double>(q.size(), 0.0));
+    const auto feet_v = f.CreateVector(fs);
+    frames.push_back(b.finish(fb::CreateRobotState(f, &pose, &twist, qv, zero, zero, feet_v),
+                              {k / rate, k, "simulate", compute_time}));
+  }
+  void command(std::uint64_t k, double vx, double vy) {
+    frames.push_back(
+        b.finish(fb::CreateVelocityCommand(b.fbb(), vx, vy, 0.0), {k / rate, k, "simulate"}));
+  }
+  void event(std::uint64_t k, const char* code, const char* text = "") {
+    frames.push_back(b.finish(fb::CreateEventDirect(b.fbb(), fb::EventLevel::Info, code, text),
+                              {k / rate, k, "simulate"}));
+  }
+  Report evaluate(ReportOptions o = {}) {
+    RecordEvaluator e(std::move(o));
+    for (const io::Frame& f : frames) e.add(f);
+    return e.finish();
+  }
+};
+
+// The four feet of the stilts robot under their hips, standing (base at z = 0.4 + foot).
+std::vector<Foot> stance(const Vector3& base) {
+  std::vector<Foot> feet(4);
+  const double x[] = {0.3, 0.3, -0.3, -0.3}, y[] = {0.2, -0.2, 0.2, -0.2};
+  for (int i = 0; i < 4; ++i) feet[i].p = base + Vector3(x[i], y[i], -0.4);
+  return feet;
+}
+
+TEST(RecordReport, VelocityRmsInTheHeadingFrame) {
+  Record r;
+  r.command(0, 0.5, 0.0);
+  // The base faces +y (yaw 90 deg): its heading-frame forward speed is W's y speed. During the
+  // 1 s settle time (ticks 0-99) it stands still (error 0.5, ignored); then it alternates 0.4
+  // and 0.6 m/s forward with 0.1 m/s sideways (W's -x): error^2 = 0.01 + 0.01 every tick.
+  const double yaw = std::numbers::pi / 2;
+  for (int k = 0; k < 300; ++k) {
+    const double fwd = k < 100 ? 0.0 : (k % 2 == 0 ? 0.4 : 0.6);
+    const double side = k < 100 ? 0.0 : 0.1;
+    const Vector3 base(0, 0, 0.5);
+    r.state(k, base, yaw, Vector3(-side, fwd, 0), stance(base));
+  }
+  const Report rep = r.evaluate();
+  ASSERT_TRUE(rep.vel_rms.has_value());
+  EXPECT_NEAR(*rep.vel_rms, std::sqrt(0.02), 1e-12);
+  EXPECT_NEAR(*rep.yaw_rate_rms, 0.0, 1e-12);
+  EXPECT_EQ(rep.ticks, 300u);
+  EXPECT_NEAR(rep.sim_time, 2.99, 1e-12);
+
+  ReportOptions no_settle;
+  no_settle.settle_time = 0.0;
+  // 100 ticks with error 0.5, 200 with 0.02 (squared).
+  EXPECT_NEAR(*r.evaluate(no_settle).vel_rms, std::sqrt((100 * 0.25 + 200 * 0.02) / 300.0), 1e-12);
+}
+
+TEST(RecordReport, NoCommandNoVelocityRms) {
+  Record r;
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k < 10; ++k) r.state(k, base, 0, Vector3::Zero(), stance(base));
+  EXPECT_FALSE(r.evaluate().vel_rms.has_value());
+}
+
+TEST(RecordReport, SlipOfAFootInContact) {
+  Record r;
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k < 50; ++k) {
+    std::vector<Foot> feet = stance(base);
+    // LF slides at 0.2 m/s along x and 0.15 m/s along y while in contact: 0.25 m/s.
+    feet[0].p += Vector3(0.2, 0.15, 0.03) * (k / r.rate);
+    // RH swings at 2 m/s: not in contact, not a slip.
+    feet[3].contact = false;
+    feet[3].p.x() += 2.0 * k / r.rate;
+    r.state(k, base, 0, Vector3::Zero(), feet);
+  }
+  const Report rep = r.evaluate();
+  ASSERT_TRUE(rep.slip_max.has_value());
+  EXPECT_NEAR(*rep.slip_max, 0.25, 1e-9);
+}
+
+TEST(RecordReport, DroppingBaseFell) {
+  Record r;
+  // The base sinks at 0.5 m/s from 0.5 m above the feet (at z = 0): it passes 0.15 m at
+  // t = 0.7 s, tick 70.
+  for (int k = 0; k < 100; ++k) {
+    const Vector3 base(0, 0, 0.5 - 0.5 * k / r.rate);
+    std::vector<Foot> feet = stance(Vector3(0, 0, 0.4));
+    r.state(k, base, 0, Vector3(0, 0, -0.5), feet);
+  }
+  const Report rep = r.evaluate();
+  EXPECT_TRUE(rep.fell);
+  EXPECT_NEAR(*rep.fell_time, 0.71, 1e-9);  // first tick strictly below 0.15 m
+  EXPECT_EQ(rep.success, false);
+
+  ReportOptions lower;
+  lower.fall_min_height = 0.0;
+  EXPECT_FALSE(r.evaluate(lower).fell);
+}
+
+TEST(RecordReport, TiltedBaseFell) {
+  Record r;
+  const Vector3 base(0, 0, 0.5);
+  r.state(0, base, 0, Vector3::Zero(), stance(base));
+  // Rolled by 1.2 rad about x: tilt 1.2 rad > 1.0.
+  auto& f = r.b.fbb();
+  const fb::Pose pose(fb::Vec3(0, 0, 0.5), fb::Quat(std::cos(0.6), std::sin(0.6), 0, 0));
+  const fb::Twist twist(fb::Vec3(0, 0, 0), fb::Vec3(0, 0, 0));
+  const auto q = f.CreateVector(std::vector<double>(4, 0.0));
+  r.frames.push_back(
+      r.b.finish(fb::CreateRobotState(f, &pose, &twist, q, q, q, 0), {0.01, 1, "simulate"}));
+  const Report rep = r.evaluate();
+  EXPECT_TRUE(rep.fell);
+  EXPECT_NEAR(*rep.fell_time, 0.01, 1e-12);
+}
+
+// Ten standing ticks.
+void standing(Record& r) {
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k < 10; ++k) r.state(k, base, 0, Vector3::Zero(), stance(base));
+}
+
+TEST(RecordReport, FallEventAndVerdicts) {
+  Record r;
+  standing(r);
+  EXPECT_FALSE(r.evaluate().success.has_value());  // nothing tells
+  EXPECT_FALSE(r.evaluate().fell);
+  Record done;
+  standing(done);
+  done.event(10, "goal_reached");
+  EXPECT_EQ(done.evaluate().success, true);
+  Record missed;
+  standing(missed);
+  missed.event(10, "goal_missed");
+  EXPECT_EQ(missed.evaluate().success, false);
+  Record fell;
+  standing(fell);
+  fell.event(9, "fell", "fell at t = 0.090 s");
+  fell.event(9, "goal_reached");  // cannot happen, but a fall wins
+  const Report rep = fell.evaluate();
+  EXPECT_TRUE(rep.fell);
+  EXPECT_EQ(rep.fell_reason, "fell at t = 0.090 s");
+  EXPECT_EQ(rep.success, false);
+  EXPECT_EQ(rep.events.at("goal_reached"), 1u);
+}
+
+TEST(RecordReport, SuccessFromTheScenarioGoal) {
+  Record r;
+  for (int k = 0; k <= 100; ++k) {
+    const Vector3 base(0.03 * k, 0.0, 0.5);  // ends at x = 3
+    r.state(k, base, 0, Vector3(3, 0, 0), stance(base));
+  }
+  ReportOptions o;
+  o.scenario = parseScenarioEvent("name=walk duration=1 goal_x=2.5,inf goal_y=-0.5,0.5");
+  Report rep = r.evaluate(o);
+  EXPECT_EQ(rep.scenario, "walk");
+  EXPECT_EQ(rep.success, true);
+  EXPECT_NEAR(rep.distance, 3.0, 1e-12);
+  o.scenario = parseScenarioEvent("name=walk duration=1 goal_x=3.5,inf");
+  EXPECT_EQ(r.evaluate(o).success, false);
+  o.scenario = parseScenarioEvent("name=walk duration=2 goal_x=2.5,inf");  // record cut short
+  EXPECT_EQ(r.evaluate(o).success, false);
+  // The record's own scenario Event wins over the option.
+  Record with_event;
+  with_event.event(0, "scenario", "name=from-record goal_x=0,1");
+  with_event.frames.insert(with_event.frames.end(), r.frames.begin(), r.frames.end());
+  rep = with_event.evaluate(o);
+  EXPECT_EQ(rep.scenario, "from-record");
+  EXPECT_EQ(rep.success, false);  // x = 3 is outside [0, 1)
+}
+
+TEST(RecordReport, HipFootDistancesAgainstTheLimits) {
+  Record r;
+  r.robotModel();
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k < 20; ++k) {
+    std::vector<Foot> feet = stance(base);
+    std::vector<double> q = {0.15, -0.05, 0.0, -0.2};  // d = 0.55, 0.35, 0.40, 0.20
+    feet[3].contact = k < 5;  // RH (d = 0.20 < d_min) in contact for 5 ticks only
+    r.state(k, base, 0.3, Vector3::Zero(), feet, q);
+  }
+  ReportOptions o;
+  o.keep_series = true;
+  RecordEvaluator e(o);
+  for (const io::Frame& f : r.frames) e.add(f);
+  const Report rep = e.finish();
+  EXPECT_NEAR(*rep.hip_foot_min, 0.20, 1e-12);
+  EXPECT_NEAR(*rep.hip_foot_max, 0.55, 1e-12);
+  EXPECT_EQ(rep.hip_foot_violations, 20u + 5u);  // LF every tick, RH while in contact
+  EXPECT_DOUBLE_EQ(*rep.d_min, 0.3);
+  EXPECT_DOUBLE_EQ(*rep.d_max, 0.5);
+  ASSERT_EQ(e.series().size(), 20u);
+  EXPECT_NEAR(e.series()[10].hip_foot[1], 0.35, 1e-12);
+  EXPECT_FALSE(e.series()[10].contact[3]);
+  EXPECT_EQ(e.legNames(), (std::vector<std::string>{"LF", "RF", "LH", "RH"}));
+  EXPECT_NEAR(e.series()[0].yaw, 0.3, 1e-12);
+}
+
+TEST(RecordReport, StateThatDisagreesWithTheModelIsRejected) {
+  Record r;
+  r.robotModel();
+  const Vector3 base(0, 0, 0.5);
+  r.state(0, base, 0, Vector3::Zero(), stance(base), {0.0, 0.0});
+  RecordEvaluator e;
+  e.add(r.frames[0]);
+  EXPECT_THROW(e.add(r.frames[1]), std::invalid_argument);
+}
+
+TEST(RecordReport, CentreOfPressureOfEqualForces) {
+  Record r;
+  const Vector3 base(0, 0, 0.5);
+  std::vector<Foot> feet = stance(base);
+  r.state(0, base, 0, Vector3::Zero(), feet);  // centre: margin 0.2 (half the 0.4 m width)
+  feet[0].f.z() = 75;                          // LF pushes 3x: CoP (0.1, 1/15)
+  r.state(1, base, 0, Vector3::Zero(), feet);
+  const Report rep = r.evaluate();
+  // Against the lines y = 0.2 and x = 0.3: min(0.2 - 1/15, 0.3 - 0.1) = 2/15.
+  EXPECT_NEAR(*rep.cop_margin_min, 0.2 - 1.0 / 15.0, 1e-12);
+}
+
+TEST(RecordReport, PlannedZmpAgainstTheContactSchedule) {
+  Record r;
+  // Support: the square [-0.3, 0.3] x [-0.2, 0.2] at z = 0.1 over [0, 10] s.
+  auto& f = r.b.fbb();
+  std::vector<fb::Vec3> v = {
+      {-0.3, -0.2, 0.1}, {0.3, -0.2, 0.1}, {0.3, 0.2, 0.1}, {-0.3, 0.2, 0.1}};
+  const fb::Interval span(0.0, 10.0);
+  const auto poly = fb::CreateSupportPolygonDirect(f, &span, nullptr, &v);
+  std::vector<flatbuffers::Offset<fb::SupportPolygon>> polys = {poly};
+  const auto sched = fb::CreateContactScheduleDirect(f, "stand", 1.0, 0.0, 10.0, nullptr, &polys);
+  r.frames.push_back(r.b.finish(sched, {0.0, 0, "footholds"}));
+  // CoM: x(t) = 0.1 + 0.5 a t^2 with a = 1 m/s^2, y = 0, z = 0.6; quintic, highest power first.
+  auto& g = r.b.fbb();
+  std::vector<double> c(18, 0.0);
+  c[3] = 0.5;   // x: t^2
+  c[5] = 0.1;   // x: 1
+  c[17] = 0.6;  // z: 1
+  std::vector<flatbuffers::Offset<fb::PolynomialSegment>> segs = {
+      fb::CreatePolynomialSegmentDirect(g, 0.0, 1.0, &c)};
+  const auto traj = fb::CreatePiecewisePolynomialDirect(g, 3, 5, &segs);
+  r.frames.push_back(
+      r.b.finish(fb::CreateMotionPlanDirect(g, "optimization", traj), {0.0, 0, "com-plan"}));
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k <= 40; ++k) r.state(k, base, 0, Vector3::Zero(), stance(base));
+  // At t = 0.4 s: x = 0.18, ZMP x = 0.18 - (0.6 - 0.1) / 9.81 = 0.18 - 0.05097; margins to
+  // x = -0.3: 0.429, to y = +-0.2: 0.2, to x = 0.3: 0.17097; the smallest over t in [0, 0.4]
+  // is at t = 0.4 (x grows fastest there).
+  const Report rep = r.evaluate();
+  ASSERT_TRUE(rep.zmp_margin_min.has_value());
+  const double zmp_x = 0.1 + 0.5 * 0.16 - 0.5 * 1.0 / kGravity;
+  EXPECT_NEAR(*rep.zmp_margin_min, std::min(0.2, 0.3 - zmp_x), 1e-12);
+}
+
+TEST(RecordReport, TimingAndRealTimeFactor) {
+  Record r;
+  const Vector3 base(0, 0, 0.5);
+  for (int k = 0; k <= 100; ++k) {
+    r.state(k, base, 0, Vector3::Zero(), stance(base), {0, 0, 0, 0}, 0.001);  // 1 ms physics
+    r.frames.push_back(r.b.finish(fb::CreateEventDirect(r.b.fbb(), fb::EventLevel::Info, "x"),
+                                  {k / r.rate, static_cast<std::uint64_t>(k), "wbc-step", 0.004}));
+  }
+  const Report rep = r.evaluate();
+  EXPECT_NEAR(rep.stage_ms.at("simulate").median_ms, 1.0, 1e-9);
+  EXPECT_NEAR(rep.stage_ms.at("wbc-step").max_ms, 4.0, 1e-9);
+  // 1 s simulated with 101 ticks of 5 ms.
+  EXPECT_NEAR(*rep.rtf, 1.0 / (101 * 0.005), 1e-9);
+  Record untimed;
+  untimed.state(0, base, 0, Vector3::Zero(), stance(base));
+  EXPECT_FALSE(untimed.evaluate().rtf.has_value());
+  EXPECT_TRUE(untimed.evaluate().stage_ms.empty());
+}
+
+}  // namespace
+}  // namespace stride::report
