@@ -61,6 +61,7 @@ void MotionPlanner::reset() {
 const MotionResult& MotionPlanner::plan(const MotionInput& input) {
   MotionResult& r = result_;
   r.solve = SolveInfo{};
+  r.kept_previous = false;
   const std::vector<Segment> segments =
       segmentHorizon(input.phases, config_.max_segment_duration, config_.min_phase_duration);
 
@@ -80,6 +81,8 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
     r.solve.status = SolveStatus::kFailed;
     r.solve.solver = config_.mode == PlanMode::kTorso ? "torso" : "sqp";
     r.trajectory = previous_;
+    r.trajectory.dropBefore(input.time);
+    r.kept_previous = true;
     return r;
   }
 
@@ -133,8 +136,17 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
     problem_.trajectory(x_, r.trajectory);
     previous_ = r.trajectory;
   } else {
-    // Keep the previous plan (design.md: a failing solver is not an error).
-    r.trajectory = have_previous ? previous_ : regularizer.path;
+    // Keep the previous plan from now on (design.md: a failing solver is not an error). With
+    // none, the path regularizer is the plan, and the one kept by the next failure: what was
+    // written last stays the motion until a solve succeeds.
+    if (have_previous) {
+      r.trajectory = previous_;
+      r.trajectory.dropBefore(input.time);
+    } else {
+      r.trajectory = regularizer.path;
+      previous_ = r.trajectory;
+    }
+    r.kept_previous = true;
   }
   return r;
 }

@@ -158,6 +158,10 @@ struct MotionResult {
   PiecewiseQuintic regularizer;  // the path regularizer pi(t) on the same segments
   std::vector<PlannedSupport> support;
   SolveInfo solve;
+  // True when this plan() did not produce a new plan (a failed solve, an empty horizon): the
+  // trajectory is the previous plan from input.time on (or the path regularizer when there was
+  // none), and the tool says so with an Event.
+  bool kept_previous = false;
 };
 
 }  // namespace stride::motion

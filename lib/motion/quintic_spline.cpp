@@ -1,6 +1,7 @@
 #include "stride/motion/quintic_spline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 namespace stride::motion {
@@ -96,6 +97,33 @@ MotionState PiecewiseQuintic::evaluate(double t) const {
   state.velocity.noalias() = segment.coefficients * splineBasis(local, 1);
   state.acceleration.noalias() = segment.coefficients * splineBasis(local, 2);
   return state;
+}
+
+void PiecewiseQuintic::dropBefore(double t) {
+  if (segments_.empty() || t <= startTime() || t >= endTime()) return;
+  const int k = segmentAt(t);
+  segments_.erase(segments_.begin(), segments_.begin() + k);
+  QuinticSegment& s = segments_.front();
+  const double dt = t - s.start;
+  if (dt <= 0.0) return;
+  // p(tau + dt) = sum_i a_i (tau + dt)^i = sum_j tau^j sum_{i >= j} C(i, j) a_i dt^(i - j).
+  // Column c of a row multiplies t^(5 - c).
+  static constexpr double kBinomial[6][6] = {{1, 0, 0, 0, 0, 0}, {1, 1, 0, 0, 0, 0},
+                                             {1, 2, 1, 0, 0, 0}, {1, 3, 3, 1, 0, 0},
+                                             {1, 4, 6, 4, 1, 0}, {1, 5, 10, 10, 5, 1}};
+  std::array<double, kSplineCoefficients> dt_power{};
+  dt_power[0] = 1.0;
+  for (int i = 1; i < kSplineCoefficients; ++i) dt_power[i] = dt_power[i - 1] * dt;
+  const SegmentCoefficients a = s.coefficients;
+  for (int d = 0; d < kMotionDofs; ++d) {
+    for (int j = 0; j <= 5; ++j) {
+      double sum = 0.0;
+      for (int i = j; i <= 5; ++i) sum += kBinomial[i][j] * a(d, 5 - i) * dt_power[i - j];
+      s.coefficients(d, 5 - j) = sum;
+    }
+  }
+  s.start = t;
+  s.duration -= dt;
 }
 
 }  // namespace stride::motion

@@ -64,6 +64,11 @@ class PiecewiseQuintic {
   // State at absolute time t; outside [startTime, endTime] the first/last polynomial is
   // extrapolated. Requires !empty().
   MotionState evaluate(double t) const;
+  // Makes the spline start at t (startTime() < t < endTime()): drops the segments that end at
+  // or before t and re-expresses the one covering t in its local time from t (the same
+  // polynomial, coefficients of p(tau + dt) by the binomial theorem). A plan kept after a failed
+  // solve is written this way, from the tick on. Allocates nothing.
+  void dropBefore(double t);
 
  private:
   std::vector<QuinticSegment> segments_;

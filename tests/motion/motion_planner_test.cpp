@@ -260,11 +260,20 @@ TEST(MotionPlanner, FailureKeepsThePreviousPlan) {
   std::printf("failure: infeasible tick status %d, late tick status %d (%u iterations)\n",
               static_cast<int>(a.solve.status), static_cast<int>(b.solve.status),
               b.solve.iterations);
+  // The kept plan is the previous one from the new tick on: it starts at the tick, ends where
+  // the previous one ended and has the previous plan's state at every instant (to rounding of
+  // the re-expansion about the tick).
   for (const MotionResult* r : {&a, &b}) {
-    ASSERT_EQ(r->trajectory.segments().size(), first.segments().size());
-    for (std::size_t k = 0; k < first.segments().size(); ++k) {
-      EXPECT_EQ(r->trajectory.segments()[k].coefficients, first.segments()[k].coefficients);
-      EXPECT_EQ(r->trajectory.segments()[k].start, first.segments()[k].start);
+    EXPECT_TRUE(r->kept_previous);
+    ASSERT_FALSE(r->trajectory.empty());
+    EXPECT_EQ(r->trajectory.startTime(), next.input.time);
+    EXPECT_NEAR(r->trajectory.endTime(), first.endTime(), 1e-12);
+    EXPECT_LE(r->trajectory.segments().size(), first.segments().size());
+    for (double t = next.input.time; t <= first.endTime(); t += 0.005) {
+      const MotionState x = r->trajectory.evaluate(t), y = first.evaluate(t);
+      EXPECT_LT((x.position - y.position).cwiseAbs().maxCoeff(), 1e-9) << t;
+      EXPECT_LT((x.velocity - y.velocity).cwiseAbs().maxCoeff(), 1e-8) << t;
+      EXPECT_LT((x.acceleration - y.acceleration).cwiseAbs().maxCoeff(), 1e-7) << t;
     }
   }
 }

@@ -1,6 +1,7 @@
 // Quintic spline primitives (Eq. 4.3-4.6, 4.9) against independent references: finite
 // differences of the basis, Gauss-Legendre quadrature of the squared acceleration, boundary
-// conditions of the Hermite interpolant, and the wire layout of formats/frame.fbs.
+// conditions of the Hermite interpolant, the wire layout of formats/frame.fbs, and dropBefore's
+// re-expansion against evaluating the original spline.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,6 +74,40 @@ TEST(PiecewiseQuintic, EvaluatesInTheWireLayout) {
   EXPECT_EQ(p.segmentAt(1.2), 0);
   EXPECT_EQ(p.segmentAt(1.5), 1);
   EXPECT_DOUBLE_EQ(p.endTime(), 2.0);
+}
+
+TEST(PiecewiseQuintic, DropBeforeKeepsTheSameMotionFromTheCut) {
+  // Random coefficients on three segments; cutting inside the second leaves two segments that
+  // start at the cut and give the original state (position, velocity, acceleration) everywhere
+  // after it. Cuts outside (before the start, after the end) change nothing.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PiecewiseQuintic p;
+  for (int k = 0; k < 3; ++k) {
+    QuinticSegment s{0.3 + 0.25 * k, 0.25, SegmentCoefficients::Zero()};
+    for (int i = 0; i < s.coefficients.size(); ++i) s.coefficients.data()[i] = u(rng);
+    p.segments().push_back(s);
+  }
+  PiecewiseQuintic q = p;
+  q.dropBefore(0.2);
+  q.dropBefore(2.0);
+  EXPECT_EQ(q.segments().size(), 3u);
+  q.dropBefore(0.61);
+  ASSERT_EQ(q.segments().size(), 2u);
+  EXPECT_DOUBLE_EQ(q.startTime(), 0.61);
+  EXPECT_DOUBLE_EQ(q.endTime(), p.endTime());
+  EXPECT_NEAR(q.segments()[0].duration, 0.8 - 0.61, 1e-15);
+  for (double t = 0.61; t <= p.endTime() + 1e-12; t += 0.01) {
+    const MotionState a = p.evaluate(t), b = q.evaluate(t);
+    EXPECT_LT((a.position - b.position).cwiseAbs().maxCoeff(), 1e-13) << t;
+    EXPECT_LT((a.velocity - b.velocity).cwiseAbs().maxCoeff(), 1e-12) << t;
+    EXPECT_LT((a.acceleration - b.acceleration).cwiseAbs().maxCoeff(), 1e-11) << t;
+  }
+  // A cut on a junction drops the segments before it and leaves the rest as they were.
+  PiecewiseQuintic r = p;
+  r.dropBefore(0.8);
+  ASSERT_EQ(r.segments().size(), 1u);
+  EXPECT_EQ(r.segments()[0].coefficients, p.segments()[2].coefficients);
 }
 
 }  // namespace

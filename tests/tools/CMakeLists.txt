@@ -35,3 +35,12 @@ foreach(tool simulate footholds com-plan wbc-step)
     add_dependencies(stride_test_tools_robot_flag ${tool})
   endif()
 endforeach()
+
+# com-plan runs as a child process on streams the test makes (the example robot, lib/gait's
+# schedules and support polygons).
+if(TARGET com-plan)
+  stride_add_gtest(NAME stride_test_tools_com_plan SOURCES com_plan_test.cpp LIBS stride_tool)
+  target_compile_definitions(stride_test_tools_com_plan PRIVATE
+    COM_PLAN_BINARY="$<TARGET_FILE:com-plan>")
+  add_dependencies(stride_test_tools_com_plan com-plan)
+endif()
