@@ -36,6 +36,14 @@ foreach(tool simulate footholds com-plan wbc-step)
   endif()
 endforeach()
 
+# footholds runs as a child process on streams the test builds (tests/tools/footholds_test.cpp).
+if(TARGET footholds)
+  stride_add_gtest(NAME stride_test_tools_footholds SOURCES footholds_test.cpp)
+  target_compile_definitions(stride_test_tools_footholds PRIVATE
+    FOOTHOLDS_BINARY="$<TARGET_FILE:footholds>")
+  add_dependencies(stride_test_tools_footholds footholds)
+endif()
+
 # com-plan runs as a child process on streams the test makes (the example robot, lib/gait's
 # schedules and support polygons).
 if(TARGET com-plan)

@@ -1,0 +1,78 @@
+#include "footholds/planner_config.hpp"
+
+#include <stdexcept>
+
+#include "map-fuse/yaml_config.hpp"  // the strict YAML reader the tools share
+
+namespace stride::footholds {
+
+void readConfig(const std::string& path, ToolConfig& config) {
+  tool::YamlSection root = tool::YamlSection::load(path);
+  root.read("horizon", config.planner.horizon);
+
+  tool::YamlSection fh = root.section("footholds");
+  foothold::FootholdParams& p = config.planner.footholds;
+  fh.read("feedforward_scale", p.feedforward_scale);
+  fh.read("feedback_gain", p.feedback_gain);
+  fh.read("edge_weight", p.edge_weight);
+  fh.read("edge_sigma", p.edge_sigma);
+  fh.read("critical_distance", p.critical_distance);
+  fh.read("safety_margin", p.safety_margin);
+  fh.read("step_over_search", p.step_over_search);
+  fh.read("unknown_is_unsafe", p.unknown_is_unsafe);
+  fh.read("reach_radius", config.reach_radius);
+  if (!(config.reach_radius > 0.0)) fh.fail("reach_radius", "must be > 0");
+  tool::YamlSection w = fh.section("weights");
+  w.read("corrected_x", p.weights.corrected.x());
+  w.read("corrected_y", p.weights.corrected.y());
+  w.read("previous_x", p.weights.previous.x());
+  w.read("previous_y", p.weights.previous.y());
+  w.finish();
+  // Leg names are the robot's, known only once the stream's RobotModel arrives: keys here
+  // are checked against it then (an unknown leg name is a usage error then).
+  {
+    const YAML::Node file = YAML::LoadFile(path);
+    const YAML::Node offsets =
+        file["footholds"] ? file["footholds"]["default_offset"] : YAML::Node();
+    tool::YamlSection off = fh.section("default_offset");
+    if (offsets && offsets.IsMap()) {
+      for (const auto& kv : offsets) {
+        const std::string leg = kv.first.as<std::string>();
+        tool::YamlSection one = off.section(leg);
+        Position xy = Position::Zero();
+        one.read("x", xy.x());
+        one.read("y", xy.y());
+        one.finish();
+        config.default_offset[leg] = xy;
+      }
+    }
+    off.finish();
+  }
+  fh.finish();
+
+  tool::YamlSection sw = root.section("swing");
+  foothold::SwingParams& s = config.planner.swing;
+  sw.read("apex_height", s.apex_height);
+  sw.read("clearance", s.clearance);
+  sw.read("normal_offset", s.normal_offset);
+  sw.read("normal_fraction", s.normal_fraction);
+  sw.read("max_apex_height", s.max_apex_height);
+  sw.read("max_samples", s.max_samples);
+  sw.finish();
+
+  root.finish();
+}
+
+void finishConfig(ToolConfig& config) {
+  foothold::PlannerConfig& c = config.planner;
+  if (!(c.horizon > 0.0)) throw tool::UsageError("config: horizon must be > 0 s");
+  c.footholds.reach_polygon = foothold::octagonReachPolygon(config.reach_radius);
+  try {
+    const foothold::FootholdGenerator check_footholds(1, c.footholds);
+    const foothold::SwingPlanner check_swing(c.swing);
+  } catch (const std::invalid_argument& e) {
+    throw tool::UsageError(std::string("config: ") + e.what());
+  }
+}
+
+}  // namespace stride::footholds

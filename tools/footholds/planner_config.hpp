@@ -1,0 +1,37 @@
+#pragma once
+// footholds --config FILE: every FootholdPlanner parameter of lib/foothold from YAML, each key
+// optional, every default as in lib/foothold and footholds(1):
+//
+//   horizon
+//   footholds: {feedforward_scale, feedback_gain, edge_weight, edge_sigma, critical_distance,
+//               safety_margin, step_over_search, unknown_is_unsafe, reach_radius,
+//               weights: {corrected_x, corrected_y, previous_x, previous_y},
+//               default_offset: {<leg name>: {x, y}, ...}}
+//   swing:     {apex_height, clearance, normal_offset, normal_fraction, max_apex_height,
+//               max_samples}
+//
+// The gait (--gait) and terrain use (--no-terrain) are flags, not keys.
+#include <map>
+#include <string>
+
+#include "stride/common/types.hpp"
+#include "stride/foothold/foothold_planner.hpp"
+
+namespace stride::footholds {
+
+struct ToolConfig {
+  foothold::PlannerConfig planner;
+  double reach_radius = 0.2;  // m, inner radius of the octagonal reach polygon
+  // Per leg name, offset (P, m) of the default foothold from the projected hip.
+  std::map<std::string, Position> default_offset;
+};
+
+// Reads the file into config (keys absent from the file keep their values). Throws
+// ToolError(66) when the file can't be read and UsageError on an unknown key or a wrong type.
+void readConfig(const std::string& path, ToolConfig& config);
+
+// Checks every parameter by building the planner's parts once (UsageError naming the problem),
+// and sets planner.footholds.reach_polygon from reach_radius.
+void finishConfig(ToolConfig& config);
+
+}  // namespace stride::footholds
