@@ -9,7 +9,9 @@
 // q_j(i - 1) and whose velocity is u(6 + i - 1). Bodies are in depth-first order with the legs
 // first, in the order LF, RF, LH, RH (then any other legs, then the joints of no leg), so each
 // leg's joints are contiguous. Frames: every URDF link, including the merged ones (feet,
-// sensors), is a frame fixed to one body.
+// sensors), is a frame fixed to one body. Collision shapes: each link's URDF <collision>
+// primitives, kept in their link's and body's frames (collisionShapes()).
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +51,26 @@ struct Frame {
   Isometry3 b_T_f = Isometry3::Identity();  // the link frame in its body's frame
 };
 
+// A primitive of a link's URDF <collision>, fixed to a body like the link's frame (fixed joints
+// merged as the inertias are). Meshes are not kept: the example robots use primitives only, and
+// a mesh would need a mesh reader lib/robot does not have.
+enum class ShapeType { kBox, kCylinder, kSphere };
+
+struct CollisionShape {
+  ShapeType type = ShapeType::kBox;
+  int body = 0;   // the body the shape moves with
+  int frame = 0;  // the URDF link it was given in (a frame of `body`)
+  // The shape frame (the <collision><origin>) in the link frame and in the body frame
+  // (b_T_shape = b_T_f · f_T_shape). A box is centred on the shape frame's origin with its edges
+  // along the axes, a cylinder is centred there along z, a sphere is centred there.
+  Isometry3 f_T_shape = Isometry3::Identity();
+  Isometry3 b_T_shape = Isometry3::Identity();
+  // Edge lengths of the shape's bounding box in the shape frame, m: box (x, y, z),
+  // cylinder (2 r, 2 r, length), sphere (2 r, 2 r, 2 r).
+  Vector3 size = Vector3::Zero();
+  double radius() const { return 0.5 * size.x(); }  // cylinder and sphere
+};
+
 struct Leg {
   std::string name;       // LF, RF, LH, RH (or the config's name for other legs)
   std::string foot_link;  // the URDF link whose origin is the foot point
@@ -75,6 +97,13 @@ class RobotModel {
   const Body& body(int i) const { return bodies_[i]; }
   const Frame& frame(int i) const { return frames_[i]; }
   const Leg& leg(int i) const { return legs_[i]; }
+  // Every collision shape, grouped by body in body order (within a body, in URDF link and
+  // <collision> order); or those of one body.
+  std::span<const CollisionShape> collisionShapes() const { return shapes_; }
+  std::span<const CollisionShape> collisionShapes(int body) const {
+    return std::span<const CollisionShape>(shapes_).subspan(
+        shape_begin_[body], shape_begin_[body + 1] - shape_begin_[body]);
+  }
   const std::string& jointName(int j) const { return bodies_[j + 1].joint_name; }
 
   // Index by name, or -1 when there is none.
@@ -104,6 +133,8 @@ class RobotModel {
   std::vector<Body> bodies_;
   std::vector<Frame> frames_;
   std::vector<Leg> legs_;
+  std::vector<CollisionShape> shapes_;
+  std::vector<int> shape_begin_;  // shapes of body i: [shape_begin_[i], shape_begin_[i + 1])
   VectorX q_min_, q_max_, v_max_, tau_max_, q_nominal_;
   double total_mass_ = 0.0;
   double d_min_ = 0.0;

@@ -405,6 +405,48 @@ double footRadius(const urdf::Link& link) {
   return 0.0;
 }
 
+// The link's <collision> primitives in its body's frame. urdfdom (3.1) knows box, cylinder,
+// sphere and mesh; meshes are skipped (no mesh reader here, and the example robots have none).
+void appendCollisionShapes(const urdf::Link& link, int body, int frame, const Isometry3& b_T_link,
+                           std::vector<CollisionShape>& out) {
+  for (const auto& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    CollisionShape shape;
+    shape.body = body;
+    shape.frame = frame;
+    shape.f_T_shape = toIsometry(collision->origin);
+    shape.b_T_shape = b_T_link * shape.f_T_shape;
+    const urdf::Geometry& g = *collision->geometry;
+    switch (g.type) {
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+        shape.type = ShapeType::kBox;
+        shape.size = Vector3(d.x, d.y, d.z);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        shape.type = ShapeType::kCylinder;
+        shape.size = Vector3(2.0 * c.radius, 2.0 * c.radius, c.length);
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const double r = static_cast<const urdf::Sphere&>(g).radius;
+        shape.type = ShapeType::kSphere;
+        shape.size = Vector3::Constant(2.0 * r);
+        break;
+      }
+      default:
+        continue;  // mesh
+    }
+    if (!shape.size.allFinite() || (shape.size.array() < 0.0).any()) {
+      fail(Kind::kInvalidUrdf,
+           "link " + quoted(link.name) + " has a collision shape of negative or invalid size");
+    }
+    out.push_back(shape);
+  }
+}
+
 }  // namespace
 
 class RobotModelAssembler {
@@ -499,11 +541,15 @@ class RobotModelAssembler {
         }
       }
       model.bodies_.push_back(std::move(body));
+      model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
       for (const auto& [link, b_T_link] : rb.links) {
         model.frames_.push_back({link->name, i, b_T_link});
+        appendCollisionShapes(*link, i, model.numFrames() - 1, b_T_link, model.shapes_);
       }
       model.total_mass_ += inertia[order[i]].mass;
     }
+
+    model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
 
     for (const RawLeg& raw_leg : legs) {
       Leg leg;

@@ -1,7 +1,7 @@
 # Unit tests of lib/robot. The Bullet references (forward dynamics, link poses, kinetic energy)
 # use lib/sim's multibody builder and call Bullet directly, so Bullet is linked here.
 stride_add_gtest(NAME stride_test_robot
-  SOURCES urdf_loader_test.cpp configuration_test.cpp kinematics_test.cpp crba_test.cpp
+  SOURCES urdf_loader_test.cpp collision_shapes_test.cpp configuration_test.cpp kinematics_test.cpp crba_test.cpp
           rnea_test.cpp forward_dynamics_test.cpp leg_inverse_kinematics_test.cpp
           stance_torques_test.cpp multibody_builder_test.cpp bullet_reference.cpp
   LIBS PkgConfig::BULLET)
