@@ -310,9 +310,13 @@ TEST(Footholds, UnsafeStripIsSteppedOverKeepingTheMargin) {
 }
 
 TEST(Footholds, CommandedGaitTakesOverAtTheCycleBoundary) {
-  std::vector<io::Frame> in = {command(0.0, 0, 0.0, "pace")};
+  // Asked for during tick 1 (t = 0.4) of the trot started at t = 0: pace from t = 0.8.
+  std::vector<io::Frame> in;
   const std::vector<double> times = {0.0, 0.4, 0.7975, 0.8, 1.0};
-  for (std::size_t k = 0; k < times.size(); ++k) in.push_back(state(times[k], k));
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (k == 1) in.push_back(command(0.2, 0, 0.0, "pace"));
+    in.push_back(state(times[k], k));
+  }
   in.push_back(command(1.0, 4, 0.0, "gallop"));
   in.push_back(state(1.0025, 5));
   const ProcessResult r = footholds({}, stream(in));
@@ -330,6 +334,27 @@ TEST(Footholds, CommandedGaitTakesOverAtTheCycleBoundary) {
   EXPECT_EQ(events[0].seq(), 3u);
   EXPECT_EQ(events[1].payload<fb::Event>()->code()->str(), "unknown_gait");
   EXPECT_EQ(events[1].payload<fb::Event>()->level(), fb::EventLevel::Warning);
+}
+
+TEST(Footholds, GaitCommandedBeforeTheFirstTickStartsAtOnce) {
+  // No gait runs yet, so none has a cycle to finish: the commanded stand replaces --gait trot.
+  const std::vector<io::Frame> in = {command(0.0, 0, 0.0, "stand"), state(0.0, 0), state(kTick, 1)};
+  const ProcessResult r = footholds({"--gait", "trot"}, stream(in));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto out = test::decode(r.out);
+  const auto schedules = ofType(out, fb::Payload::ContactSchedule);
+  ASSERT_EQ(schedules.size(), 2u);
+  for (const io::Frame& f : schedules) {
+    const fb::ContactSchedule& s = *f.payload<fb::ContactSchedule>();
+    EXPECT_EQ(s.gait()->str(), "stand");
+    for (const fb::LegSchedule* leg : *s.legs()) EXPECT_TRUE(leg->contact());
+    ASSERT_EQ(s.support()->size(), 1u);  // four feet over the whole horizon
+    EXPECT_EQ(s.support()->Get(0)->vertices()->size(), 4u);
+  }
+  EXPECT_TRUE(ofType(out, fb::Payload::Event).empty());
+  for (const io::Frame& f : ofType(out, fb::Payload::SwingTrajectories)) {
+    EXPECT_EQ(f.payload<fb::SwingTrajectories>()->legs()->size(), 0u);
+  }
 }
 
 TEST(Footholds, ConfigSetsThePlannerAndRejectsUnknownKeys) {

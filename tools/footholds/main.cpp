@@ -3,6 +3,7 @@
 // ElevationMap (map-score's layers); on each tick's RobotState runs lib/foothold's
 // FootholdPlanner and writes ContactSchedule, Footholds and SwingTrajectories before forwarding
 // the RobotState. Everything else is passed on.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -81,8 +82,15 @@ int main(int argc, char** argv) {
   double last_time = 0.0;
   bool warned_score = false, warned_elevation = false, warned_restart = false;
 
-  const auto build = [&](const robot::RobotModel& model, double start) {
+  // `initial`: the gait a VelocityCommand read before the planner starts asked for (it starts
+  // at once: no gait is running yet to finish a cycle of), else --gait.
+  const auto build = [&](const robot::RobotModel& model, double start, const std::string& initial) {
     foothold::PlannerConfig pc = config.planner;
+    const bool known =
+        std::any_of(gaits.gaits.begin(), gaits.gaits.end(), [&](const gait::GaitPattern& g) {
+          return g.name == initial && g.legCount() == model.numLegs();
+        });
+    if (known) pc.initial_gait = initial;
     const int legs = model.numLegs();
     if (!config.default_offset.empty()) {
       pc.footholds.default_offset.assign(legs, Position::Zero());
@@ -98,15 +106,18 @@ int main(int argc, char** argv) {
     planner = std::make_unique<foothold::FootholdPlanner>(footholds::gaitsForLegs(gaits, legs), pc,
                                                           start);
     input.resize(legs);
-    requested.clear();
+    requested = known ? initial : std::string();
     running.clear();
   };
 
   t.onTick([&](const tool::Tick& tick, tool::Emitter& out) {
     const robot::RobotModel& model = robot.require(tick);
     const double now = tick.stamp();
+    const fb::VelocityCommand* cmd = tick.latest<fb::VelocityCommand>();
+    const std::string commanded_gait =
+        cmd != nullptr && cmd->gait() != nullptr ? cmd->gait()->str() : std::string();
     if (planner == nullptr || robot.changed()) {
-      build(model, now);
+      build(model, now, commanded_gait);
     } else if (now < last_time) {
       // A stream whose stamps start again (runs one after another): the schedule starts anew.
       if (!warned_restart) {
@@ -114,16 +125,16 @@ int main(int argc, char** argv) {
                                        std::to_string(tick.seq()) + ": the schedule restarts");
         warned_restart = true;
       }
-      build(model, now);
+      build(model, now, commanded_gait);
     }
     last_time = now;
 
     // The command: zero velocity until a VelocityCommand arrives; its gait (if any) is
     // requested once per change and takes over at the next cycle boundary (lib/gait).
     input.command.setZero();
-    if (const fb::VelocityCommand* cmd = tick.latest<fb::VelocityCommand>()) {
+    if (cmd != nullptr) {
       input.command << cmd->v_x(), cmd->v_y(), cmd->omega_z();
-      const std::string gait = cmd->gait() != nullptr ? cmd->gait()->str() : std::string();
+      const std::string& gait = commanded_gait;
       if (!gait.empty() && gait != requested) {
         requested = gait;
         if (!planner->requestGait(gait, now) && unknown_gaits.insert(gait).second) {
