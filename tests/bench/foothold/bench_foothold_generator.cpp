@@ -2,13 +2,17 @@
 // FootholdGenerator::compute on a 4 m x 2 m map at 2 cm with an unsafe strip the front feet
 // are about to cross (edge search, Eq. 3.6 step-over, safety half-planes, QP), and the same
 // tick as the perception-less baseline. Target: <= 50 us median for the terrain-aware one.
-// Also one swing trajectory over a 15 cm step (clearance sampling).
+// Also one swing trajectory over a 15 cm step (clearance sampling), and one whole tick of the
+// footholds tool's FootholdPlanner (schedule, footholds, support polygons, swings) trotting.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "stride/foothold/foothold_generator.hpp"
+#include "stride/foothold/foothold_planner.hpp"
 #include "stride/foothold/swing_trajectory.hpp"
+#include "stride/gait/gait_pattern.hpp"
 
 namespace stride::foothold {
 namespace {
@@ -98,6 +102,47 @@ void BM_SwingOverStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SwingOverStep);
+
+// FootholdPlanner::tick with the trot, each iteration 2.5 ms (400 Hz) after the last, so the
+// schedule, swings and support polygons change as in a run; the robot itself stays where the
+// fixture puts it (feet 4 cm behind the hips, before the unsafe strip).
+void runPlanner(benchmark::State& state, bool terrain) {
+  Fixture fixture;
+  const gait::GaitPattern trot = gait::parseGaitPattern(
+      "name: trot\ncycle_time: 0.8\nlegs:\n"
+      "  - {liftoff: 0.0, touchdown: 0.5}\n  - {liftoff: 0.5, touchdown: 1.0}\n"
+      "  - {liftoff: 0.5, touchdown: 1.0}\n  - {liftoff: 0.0, touchdown: 0.5}\n");
+  PlannerConfig config;
+  config.initial_gait = "trot";
+  config.footholds.use_terrain = terrain;
+  FootholdPlanner planner({trot}, config, 0.0);
+  PlannerInput in;
+  in.resize(4);
+  in.p_w_base = fixture.input.p_w_base;
+  in.w_q_b = fixture.input.w_q_b;
+  in.v_w_base = fixture.input.v_w_base;
+  in.command = fixture.input.command;
+  in.p_w_hip = fixture.input.p_w_hip;
+  in.p_w_foot = fixture.input.p_w_foot;
+  long k = 0;
+  int swings = 0;
+  for (auto _ : state) {
+    in.time = static_cast<double>(k++) * 0.0025;  // time must not decrease: keep counting
+    planner.tick(in, &fixture.map);
+    benchmark::DoNotOptimize(planner.footholds().legs[0].optimized.data());
+    swings += planner.swingCount();
+  }
+  state.counters["swings_per_tick"] =
+      benchmark::Counter(static_cast<double>(swings), benchmark::Counter::kAvgIterations);
+}
+void BM_FootholdPlannerTickTerrainAware(benchmark::State& state) {
+  runPlanner(state, true);
+}
+void BM_FootholdPlannerTickLipOnly(benchmark::State& state) {
+  runPlanner(state, false);
+}
+BENCHMARK(BM_FootholdPlannerTickTerrainAware);
+BENCHMARK(BM_FootholdPlannerTickLipOnly);
 
 }  // namespace
 }  // namespace stride::foothold

@@ -1,7 +1,9 @@
 // lib/qp on the problem sizes of the per-tick controllers: the foothold QP (Eq. 3.7, 8
 // variables, 4 legs × 6 reach-polygon edges), the whole-body controller's QPs (30 variables with
 // 18 equalities and 40 inequalities; 42 with 30 and 60) and a com-plan SQP step (108 variables,
-// 150 constraints, the size issue 7 quotes SLSQP at ~43 ms for, and 288 variables). Each is solved
+// 150 constraints, the size issue 7 quotes SLSQP at ~43 ms for, and 288 variables), plus the
+// sizes lib/foothold and lib/wbc solve per tick (foothold with octagons and safety half-planes,
+// 8/0/34; the WBC's QPs after equality elimination, 12/0/44, 6/0/44, 12/0/34). Each is solved
 // with the Hessian factorized in the call (solve(H, …)) and with a factor computed once
 // (solve(HessianFactor, …), the constant-Hessian path). NLopt's SLSQP on the 108-variable problem
 // is measured beside it. Problems are built outside the timed loop, with fixed seeds.
@@ -54,6 +56,40 @@ RandomQp footholdQp() {
   return qp;
 }
 
+// The foothold QP exactly as lib/foothold builds it (FootholdQp): four legs, the default
+// octagonal reach polygon of inner radius 0.2 m around each projected hip (32 rows) and one
+// safety half-plane per front leg (an unsafe strip ahead, 3.3.4), the corrected front footholds
+// beyond the strip's far side and out of reach, so reach rows and half-planes are active.
+RandomQp footholdQpAsPlanned() {
+  constexpr int kLegs = 4, kEdges = 8, kHalfPlanes = 2;
+  const double w_corr = 1.0, w_prev = 0.1, reach = 0.2;
+  const Eigen::Vector2d hips[kLegs] = {{0.3, 0.2}, {0.3, -0.2}, {-0.3, 0.2}, {-0.3, -0.2}};
+  const Eigen::Vector2d corr[kLegs] = {{0.55, 0.22}, {0.52, -0.25}, {-0.28, 0.2}, {-0.3, -0.2}};
+  RandomQp qp;
+  qp.H = Eigen::MatrixXd::Zero(2 * kLegs, 2 * kLegs);
+  qp.g.resize(2 * kLegs);
+  qp.A_eq.resize(0, 2 * kLegs);
+  qp.b_eq.resize(0);
+  qp.D = Eigen::MatrixXd::Zero(kLegs * kEdges + kHalfPlanes, 2 * kLegs);
+  qp.f.resize(kLegs * kEdges + kHalfPlanes);
+  for (int i = 0; i < kLegs; ++i) {
+    qp.H.block<2, 2>(2 * i, 2 * i) = (w_corr + w_prev) * Eigen::Matrix2d::Identity();
+    qp.g.segment<2>(2 * i) = -w_corr * corr[i] - w_prev * hips[i];
+    for (int e = 0; e < kEdges; ++e) {
+      const double angle = 2.0 * std::numbers::pi * e / kEdges;
+      const Eigen::Vector2d normal(std::cos(angle), std::sin(angle));
+      qp.D.block<1, 2>(i * kEdges + e, 2 * i) = normal.transpose();
+      qp.f(i * kEdges + e) = normal.dot(hips[i]) + reach;
+    }
+  }
+  // Front feet stay beyond x = 0.42 (the strip ends at 0.37, margin 0.05): -x <= -0.42.
+  for (int k = 0; k < kHalfPlanes; ++k) {
+    qp.D(kLegs * kEdges + k, 2 * k) = -1.0;
+    qp.f(kLegs * kEdges + k) = -0.42;
+  }
+  return qp;
+}
+
 RandomQp randomQp(int n, int m_eq, int m_in, unsigned seed) {
   std::mt19937 rng(seed);
   testing::RandomQpOptions o;
@@ -75,8 +111,16 @@ RandomQp problem(int which) {
       return randomQp(42, 30, 60, 2);
     case 3:
       return randomQp(108, 30, 120, 3);
-    default:
+    case 4:
       return randomQp(288, 60, 240, 4);
+    case 5:
+      return footholdQpAsPlanned();
+    case 6:
+      return randomQp(12, 0, 44, 6);
+    case 7:
+      return randomQp(6, 0, 44, 7);
+    default:
+      return randomQp(12, 0, 34, 8);
   }
 }
 
@@ -178,10 +222,13 @@ void BM_NloptSlsqp(benchmark::State& state) {
 }
 
 // Arguments: 0 foothold (8/0/24), 1 WBC (30/18/40), 2 WBC (42/30/60), 3 com-plan (108/30/120),
-// 4 com-plan (288/60/240).
-BENCHMARK(BM_DenseQpFactorizeEachSolve)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DenseQpConstantHessian)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HessianFactorCompute)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+// 4 com-plan (288/60/240); the sizes lib/foothold and lib/wbc actually solve per tick:
+// 5 foothold as planned (8/0/34: octagons + two safety half-planes), and the WBC's QPs after a
+// hard priority's equalities are eliminated (lib/wbc/README.md): 6 four stance legs, priority
+// 1-2 (12/0/44), 7 four legs, priority 3 (6/0/44), 8 two stance legs (12/0/34).
+BENCHMARK(BM_DenseQpFactorizeEachSolve)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DenseQpConstantHessian)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HessianFactorCompute)->DenseRange(0, 8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NloptSlsqp)->Arg(0)->Arg(1)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
