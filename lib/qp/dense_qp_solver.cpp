@@ -40,6 +40,11 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // A dual step component r_l below this fraction of max|r| is rounding noise of an exact zero;
 // treating it as positive would turn "infeasible" into an enormous dual step.
 constexpr double kDualStepNoise = 100.0 * kEps;
+// Rounding carried by an iterate: x is accumulated from steps (x₀ = −H⁻¹g, then x += t·z), so its
+// absolute error scales with the largest iterate seen, not with the current one. Where the
+// optimum is x = 0 with f = 0 (e.g. the single point a whole-body controller's higher priorities
+// leave), |f| + ‖d‖‖x‖ is itself ≈ 0 and any rounding would count as a violation.
+constexpr double kIterateNoise = 1000.0 * kEps;
 
 }  // namespace
 
@@ -227,6 +232,7 @@ QpStatus DenseQpSolver::run(const Problem& P) {
   d_.head(n).noalias() = J0.transpose().triangularView<Eigen::Lower>() * P.g;
   x.noalias() = J0.triangularView<Eigen::Upper>() * d_.head(n);
   x = -x;
+  double x_scale = x.norm();  // largest ‖x‖ of the iterates, see kIterateNoise
 
   // Equalities first, each with a full step (no inequality is active yet, so no partial step
   // can occur); their multipliers are free in sign and they are never dropped afterwards.
@@ -238,11 +244,12 @@ QpStatus DenseQpSolver::run(const Problem& P) {
     if (computeStepDirections()) {
       // a is a combination of earlier equality rows: consistent (redundant) or contradictory.
       const double scale = std::abs(P.b_eq(i)) + a.norm() * x.norm();
-      if (std::abs(s) <= feas_tol * scale) continue;
+      if (std::abs(s) <= feas_tol * scale + kIterateNoise * a.norm() * x_scale) continue;
       return finish(QpStatus::kInfeasible, P);
     }
     const double t = -s / (norm_d2_ * norm_d2_);  // full step, GI83 step 2(b)
     x += t * z_.head(n);
+    x_scale = std::max(x_scale, x.norm());
     u_.head(q_) -= t * r_.head(q_);
     addConstraint(i, t);
     ++q_eq_;
@@ -258,11 +265,13 @@ QpStatus DenseQpSolver::run(const Problem& P) {
     // row norm) so that scaling a row does not change the choice.
     s_in.noalias() = P.f - P.D * x;
     const double x_norm = x.norm();
+    x_scale = std::max(x_scale, x_norm);
     int p = -1;
     double worst = 0.0;
     for (int j = 0; j < m_in; ++j) {
       if (active_position_in_(j) >= 0) continue;
-      const double threshold = feas_tol * (std::abs(P.f(j)) + row_norm_in_(j) * x_norm);
+      const double threshold = feas_tol * (std::abs(P.f(j)) + row_norm_in_(j) * x_norm) +
+                               kIterateNoise * row_norm_in_(j) * x_scale;
       if (!(s_in(j) < -threshold)) continue;
       const double distance =
           s_in(j) / std::max(row_norm_in_(j), std::numeric_limits<double>::min());

@@ -302,6 +302,45 @@ TEST(DenseQpSolver, DegenerateVertex) {
   expectKkt(eq, eq_solver);
 }
 
+TEST(DenseQpSolver, SinglePointFeasibleSetAtTheOrigin) {
+  // Rows D x ≤ 0 whose normals positively span Rⁿ (random rows plus minus their sum) leave x = 0
+  // as the only feasible point, so the optimum is x = 0 for any g; likewise redundant equalities
+  // A x = 0 with more rows than n. Here |f| + ‖d‖‖x‖ → 0, so a tolerance relative to the
+  // current iterate alone calls the 1e-17 rounding of x a violation ("infeasible", or cycling);
+  // this is the degenerate vertex a whole-body controller's higher priorities hand down.
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int failures = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 2 + trial % 5;
+    const int m = n + 1 + trial % 3;
+    const bool equalities = trial % 4 == 3;
+    Qp qp = makeQp(randomSpd(n, static_cast<unsigned>(100 + trial)), VectorXd::Zero(n));
+    for (int j = 0; j < n; ++j) qp.g(j) = normal(rng);
+    MatrixXd rows(m, n);
+    for (int i = 0; i < m - 1; ++i) {
+      for (int j = 0; j < n; ++j) rows(i, j) = normal(rng);
+    }
+    rows.row(m - 1) = -rows.topRows(m - 1).colwise().sum();
+    if (equalities) {
+      qp.A_eq = rows;
+      qp.b_eq = VectorXd::Zero(m);
+    } else {
+      qp.D = rows;
+      qp.f = VectorXd::Zero(m);
+    }
+    DenseQpSolver solver(n, m, m);
+    const QpStatus status = solve(solver, qp);
+    if (status != QpStatus::kOptimal) {
+      ++failures;
+      continue;
+    }
+    EXPECT_LT(solver.x().norm(), 1e-12) << "trial " << trial;
+    expectKkt(qp, solver, 1e-10);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 TEST(DenseQpSolver, RowScalingDoesNotChangeTheSolution) {
   // Multiplying a constraint row and its bound by a positive factor changes neither the set nor
   // the optimum; the multiplier scales by the inverse factor.
