@@ -52,3 +52,12 @@ if(TARGET com-plan)
     COM_PLAN_BINARY="$<TARGET_FILE:com-plan>")
   add_dependencies(stride_test_tools_com_plan com-plan)
 endif()
+
+# frames report on simulate --hold records, the plot script and the sweep scripts
+# (examples/plots, examples/pipelines), run as child processes.
+if(TARGET frames AND TARGET simulate)
+  stride_add_gtest(NAME stride_test_tools_report SOURCES report_test.cpp)
+  target_compile_definitions(stride_test_tools_report PRIVATE
+    FRAMES_BINARY="$<TARGET_FILE:frames>" SIMULATE_BINARY="$<TARGET_FILE:simulate>")
+  add_dependencies(stride_test_tools_report frames simulate)
+endif()

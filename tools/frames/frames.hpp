@@ -9,6 +9,7 @@ void addSelect(tool::Tool& t);
 void addStats(tool::Tool& t);
 void addCsv(tool::Tool& t);
 void addMake(tool::Tool& t);
+void addReport(tool::Tool& t);
 
 // Parses "T[,T...]" payload type names; throws UsageError naming the unknown one.
 std::vector<fb::Payload> parseTypes(const std::vector<std::string>& names, const char* flag);

@@ -9,5 +9,6 @@ int main(int argc, char** argv) {
   stride::frames::addStats(t);
   stride::frames::addCsv(t);
   stride::frames::addMake(t);
+  stride::frames::addReport(t);
   return t.run(argc, argv);
 }
