@@ -7,6 +7,7 @@
 // unchanged, gaits switch at the cycle boundary, and malformed input exits 65 with one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -92,6 +93,7 @@ io::Frame event(double stamp, std::uint64_t seq) {
 // centre x in [strip_from, strip_to) unsafe; without score_binary if !score.
 struct MapSpec {
   double strip_from = 10.0, strip_to = 10.0;
+  double step_x = 10.0, step_height = 0.0;  // cells with centre x >= step_x at step_height
   bool score = true;
 };
 GridGeometry mapGeometry() {
@@ -110,6 +112,7 @@ io::Frame elevationMap(double stamp, std::uint64_t seq, const MapSpec& spec = {}
     for (int ix = 0; ix < g.nx; ++ix) {
       const double x = g.centerOf(Index(ix, iy)).x();
       if (x >= spec.strip_from && x < spec.strip_to) score[ix + std::size_t(g.nx) * iy] = 0.0f;
+      if (x >= spec.step_x) elevation[ix + std::size_t(g.nx) * iy] = float(spec.step_height);
     }
   }
   io::FrameBuilder b;
@@ -307,6 +310,76 @@ TEST(Footholds, UnsafeStripIsSteppedOverKeepingTheMargin) {
   ASSERT_EQ(bf.size(), 1u);
   EXPECT_FALSE(bf[0].payload<fb::Footholds>()->terrain());
   EXPECT_NEAR(bf[0].payload<fb::Footholds>()->legs()->Get(0)->optimized()->x(), front, 1e-9);
+}
+
+// Position (W) of a SwingTrajectory at simulation time t, from the frame's coefficients.
+Vector3 swingAt(const fb::SwingTrajectory& t, double time) {
+  const auto* segments = t.trajectory()->segments();
+  unsigned k = 0;
+  while (k + 1 < segments->size() &&
+         time > segments->Get(k)->start() + segments->Get(k)->duration())
+    ++k;
+  const fb::PolynomialSegment* seg = segments->Get(k);
+  const double tau = std::clamp(time - seg->start(), 0.0, seg->duration());
+  Vector3 p;
+  for (int d = 0; d < 3; ++d) {
+    double v = 0.0;
+    for (int j = 0; j < 6; ++j) v = v * tau + seg->coefficients()->Get(6 * d + j);  // Horner
+    p[d] = v;
+  }
+  return p;
+}
+
+TEST(Footholds, SwingOverAFifteenCentimetreStepClearsItByTheClearance) {
+  // The feet stand 15 cm behind the hips on the floor, a 15 cm step rises 8 cm behind the
+  // hips: LF and RH (in the air from t = 0, trot) swing from the floor onto the step. The
+  // trajectory, evaluated from the frame's coefficients, stays `clearance` above the map's
+  // cells during the transfer and never goes into the map.
+  const Matrix3X h = hips(Vector3(0, 0, kBaseHeight));
+  MapSpec spec;
+  spec.step_x = h(0, 0) - 0.08;
+  spec.step_height = 0.15;
+  const GridGeometry g = mapGeometry();
+  const auto ground = [&](const Vector3& p) {
+    Index cell = Index::Zero();
+    EXPECT_TRUE(g.indexOf(p.head<2>(), cell));
+    return g.centerOf(cell).x() >= spec.step_x ? spec.step_height : 0.0;
+  };
+  for (const double clearance : {0.05, 0.08}) {
+    SCOPED_TRACE(clearance);
+    const std::string config = ::testing::TempDir() + "/footholds_clearance.yaml";
+    std::ofstream(config) << "swing: {clearance: " << clearance << ", normal_offset: " << clearance
+                          << ", apex_height: 0.02}\n";
+    const std::vector<io::Frame> in = {elevationMap(0.0, 0, spec), state(0.0, 0, 0.0, 0.0, -0.15)};
+    const ProcessResult r = footholds({"--config", config}, stream(in));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto sw = ofType(test::decode(r.out), fb::Payload::SwingTrajectories);
+    ASSERT_EQ(sw.size(), 1u);
+    int over_step = 0;
+    for (const fb::SwingTrajectory* t : *sw[0].payload<fb::SwingTrajectories>()->legs()) {
+      const auto* segs = t->trajectory()->segments();
+      const double t0 = segs->Get(0)->start(), t1 = segs->Get(1)->start(),
+                   t3 = segs->Get(3)->start(),
+                   t4 = segs->Get(3)->start() + segs->Get(3)->duration();
+      EXPECT_LT((swingAt(*t, t0) - vec(t->liftoff())).norm(), 1e-9);
+      EXPECT_LT((swingAt(*t, t4) - vec(t->touchdown())).norm(), 1e-9);
+      if (t->leg() != 0) continue;  // the front leg goes up the step
+      ++over_step;
+      EXPECT_NEAR(t->touchdown()->z(), 0.15, 1e-6);
+      EXPECT_NEAR(t->liftoff()->z(), 0.0, 1e-12);
+      double least = 1e9;
+      for (int j = 0; j <= 4000; ++j) {
+        const Vector3 p = swingAt(*t, t1 + (t3 - t1) * j / 4000.0);
+        least = std::min(least, p.z() - ground(p));
+      }
+      EXPECT_GE(least, clearance - 1e-6);
+      for (int j = 0; j <= 4000; ++j) {
+        const Vector3 p = swingAt(*t, t0 + (t4 - t0) * j / 4000.0);
+        EXPECT_GE(p.z() - ground(p), -1e-6) << j;
+      }
+    }
+    EXPECT_EQ(over_step, 1);
+  }
 }
 
 TEST(Footholds, CommandedGaitTakesOverAtTheCycleBoundary) {
