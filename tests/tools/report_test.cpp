@@ -12,6 +12,7 @@
 #include <string>
 
 #include "run_process.hpp"
+#include "stride/io/frame_builder.hpp"
 
 namespace {
 
@@ -116,13 +117,41 @@ TEST_F(ReportTool, BadScenarioFile) {
   EXPECT_EQ(r.status, 66) << r.err;
 }
 
+// Footholds frames for the plot of Fig. 6.3: the LIP foothold walks 0.1 m per step on flat
+// ground, the optimized one lands on a 0.14 m step from x = 0.5 m.
+void writeFootholds(const fs::path& file) {
+  std::ofstream out(file, std::ios::binary);
+  stride::io::FrameBuilder b;
+  for (int k = 0; k < 10; ++k) {
+    auto& f = b.fbb();
+    std::vector<flatbuffers::Offset<stride::fb::LegFoothold>> legs;
+    for (int leg = 0; leg < 4; ++leg) {
+      const double x = 0.1 * k + (leg < 2 ? 0.3 : -0.3);
+      const stride::fb::Vec3 lip(x, 0, 0), opt(x + 0.02, 0, x > 0.5 ? 0.14 : 0.0);
+      legs.push_back(stride::fb::CreateLegFoothold(f, 0.1 * k, &lip, &lip, nullptr, &opt, &opt));
+    }
+    const auto v = f.CreateVector(legs);
+    const stride::io::Frame frame =
+        b.finish(stride::fb::CreateFootholds(f, nullptr, v, 0, true),
+                 {0.05 * k, static_cast<std::uint64_t>(20 * k), "footholds"});
+    out.write(reinterpret_cast<const char*>(frame.bytes().data()),
+              static_cast<std::streamsize>(frame.bytes().size()));
+  }
+}
+
 TEST_F(ReportTool, PlotRecordWritesEveryPicture) {
   if (!have("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
   const fs::path out = dir_ / "plots";
+  writeFootholds(dir_ / "footholds.strd");
+  const fs::path rec = dir_ / "with-footholds.strd";
+  ASSERT_EQ(sh("cat " + record() + " " + (dir_ / "footholds.strd").string() + " > " + rec.string())
+                .status,
+            0);
   const ProcessResult r =
-      sh(kSource + "/examples/plots/plot-record.sh " + record() + " " + out.string());
+      sh(kSource + "/examples/plots/plot-record.sh " + rec.string() + " " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* png : {"com.png", "orientation.png", "hip-foot.png", "velocity.png"}) {
+  for (const char* png :
+       {"com.png", "orientation.png", "hip-foot.png", "velocity.png", "footholds.png"}) {
     const fs::path p = out / png;
     ASSERT_TRUE(fs::exists(p)) << p;
     EXPECT_GT(fs::file_size(p), 1000u) << p;
