@@ -8,6 +8,13 @@ namespace stride::motion {
 std::vector<Segment> segmentHorizon(const std::vector<SupportPhase>& phases,
                                     double max_segment_duration, double min_last_phase) {
   std::vector<Segment> segments;
+  segmentHorizon(phases, max_segment_duration, min_last_phase, segments);
+  return segments;
+}
+
+void segmentHorizon(const std::vector<SupportPhase>& phases, double max_segment_duration,
+                    double min_last_phase, std::vector<Segment>& segments) {
+  segments.clear();
   double t = 0.0;
   const int n_phases = static_cast<int>(phases.size());
   for (int p = 0; p < n_phases; ++p) {
@@ -25,11 +32,17 @@ std::vector<Segment> segmentHorizon(const std::vector<SupportPhase>& phases,
     }
     t += duration;
   }
-  return segments;
 }
 
 std::vector<Sample> sampleHorizon(const std::vector<Segment>& segments, double sample_interval) {
   std::vector<Sample> samples;
+  sampleHorizon(segments, sample_interval, samples);
+  return samples;
+}
+
+void sampleHorizon(const std::vector<Segment>& segments, double sample_interval,
+                   std::vector<Sample>& samples) {
+  samples.clear();
   const int n = static_cast<int>(segments.size());
   for (int k = 0; k < n; ++k) {
     const Segment& seg = segments[k];
@@ -48,7 +61,6 @@ std::vector<Sample> sampleHorizon(const std::vector<Segment>& segments, double s
       samples.push_back(s);
     }
   }
-  return samples;
 }
 
 }  // namespace stride::motion

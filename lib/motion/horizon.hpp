@@ -19,6 +19,9 @@ struct Segment {
 // horizon's end would make a badly conditioned spline for no information).
 std::vector<Segment> segmentHorizon(const std::vector<SupportPhase>& phases,
                                     double max_segment_duration, double min_last_phase = 0.0);
+// The same into `segments` (cleared; its storage is reused, so per tick no heap once grown).
+void segmentHorizon(const std::vector<SupportPhase>& phases, double max_segment_duration,
+                    double min_last_phase, std::vector<Segment>& segments);
 
 struct Sample {
   int segment = 0;
@@ -34,5 +37,7 @@ struct Sample {
 // Costs use each instant once. ZMP and kinematic constraints skip flight segments and the ends of a
 // stance segment that touch a flight phase (the contact force vanishes there by construction).
 std::vector<Sample> sampleHorizon(const std::vector<Segment>& segments, double sample_interval);
+void sampleHorizon(const std::vector<Segment>& segments, double sample_interval,
+                   std::vector<Sample>& samples);  // into samples, reusing its storage
 
 }  // namespace stride::motion

@@ -6,6 +6,7 @@
 #include "stride/motion/horizon.hpp"
 #include "stride/motion/path_regularizer.hpp"
 #include "stride/motion/slsqp_solver.hpp"
+#include "stride/motion/storage_reuse.hpp"
 
 namespace stride::motion {
 
@@ -62,19 +63,20 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
   MotionResult& r = result_;
   r.solve = SolveInfo{};
   r.kept_previous = false;
-  const std::vector<Segment> segments =
-      segmentHorizon(input.phases, config_.max_segment_duration, config_.min_phase_duration);
+  segmentHorizon(input.phases, config_.max_segment_duration, config_.min_phase_duration, segments_);
+  const std::vector<Segment>& segments = segments_;
 
-  // The support the plan uses, in absolute time.
-  r.support.clear();
+  // The support the plan uses, in absolute time (storage kept from tick to tick).
+  resizeKeepingStorage(r.support, spare_support_, input.phases.size());
   double t = input.time;
-  for (const SupportPhase& phase : input.phases) {
-    PlannedSupport s;
+  for (std::size_t p = 0; p < input.phases.size(); ++p) {
+    const SupportPhase& phase = input.phases[p];
+    PlannedSupport& s = r.support[p];
     s.start = t;
     s.end = t + phase.duration;
+    s.legs.clear();
     for (const StanceFoot& f : phase.stance) s.legs.push_back(f.leg);
     s.vertices = phase.polygon;
-    r.support.push_back(std::move(s));
     t += phase.duration;
   }
   if (segments.empty()) {
@@ -103,7 +105,8 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
     zeta_dot_0 = (1.0 - mu) * zeta_dot_0 + mu * prev.velocity;
   }
 
-  const PathRegularizer regularizer = buildPathRegularizer(input, segments, torso_, zeta_0);
+  buildPathRegularizer(input, segments, torso_, zeta_0, regularizer_);
+  const PathRegularizer& regularizer = regularizer_;
   r.regularizer = regularizer.path;
 
   if (config_.mode == PlanMode::kTorso) {

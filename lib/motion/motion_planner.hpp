@@ -11,8 +11,10 @@
 //   for each tick: const MotionResult& r = planner.plan(input);  // write r as a MotionPlan
 #include <memory>
 
+#include "stride/motion/horizon.hpp"
 #include "stride/motion/motion_problem.hpp"
 #include "stride/motion/motion_types.hpp"
+#include "stride/motion/path_regularizer.hpp"
 #include "stride/motion/sqp_solver.hpp"
 #include "stride/motion/torso_control.hpp"
 
@@ -55,6 +57,10 @@ class MotionPlanner {
   SqpSolver sqp_;
   MotionResult result_;
   VectorX x_;
+  // Per-tick storage, kept so that a tick allocates as little as it can.
+  std::vector<Segment> segments_;
+  PathRegularizer regularizer_;
+  std::vector<PlannedSupport> spare_support_;
 };
 
 }  // namespace stride::motion

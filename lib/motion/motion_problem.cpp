@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "stride/motion/kinematic_constraint.hpp"
+#include "stride/motion/storage_reuse.hpp"
 
 namespace stride::motion {
 
@@ -26,7 +27,19 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
                           const PathRegularizer& regularizer, const PiecewiseQuintic* previous,
                           const Vector6& zeta_0, const Vector6& zeta_dot_0, VariableSpace space) {
   space_ = space;
-  input_ = input;
+  // input_ = input, keeping the phases' storage (per tick: no heap once grown).
+  input_.time = input.time;
+  input_.zeta = input.zeta;
+  input_.zeta_dot = input.zeta_dot;
+  input_.v_ref = input.v_ref;
+  input_.yaw_rate_ref = input.yaw_rate_ref;
+  input_.legs = input.legs;
+  resizeKeepingStorage(input_.phases, spare_phases_, input.phases.size());
+  for (std::size_t p = 0; p < input.phases.size(); ++p) {
+    input_.phases[p].duration = input.phases[p].duration;
+    input_.phases[p].polygon = input.phases[p].polygon;
+    input_.phases[p].stance = input.phases[p].stance;
+  }
   model_ = model;
   config_ = config;
   segments_ = segments;
@@ -39,7 +52,7 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
   const int n_dofs = config.dofs == DofSelection::kFull ? kMotionDofs : 3;
   for (int d = 0; d < n_dofs; ++d) dofs_.push_back(d);
 
-  samples_ = sampleHorizon(segments_, config.sample_interval);
+  sampleHorizon(segments_, config.sample_interval, samples_);
   const int ns = static_cast<int>(samples_.size());
   basis_.resize(ns);
   reference_.resize(ns);
@@ -53,7 +66,7 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
 
   // Support planes and half planes per phase (Eq. 4.19-4.21). The plane is the least-squares
   // plane through the most recent stance positions of all legs at the phase start (Eq. 4.2).
-  phases_.assign(input_.phases.size(), PhaseData{});
+  resizeKeepingStorage(phases_, spare_phase_data_, input_.phases.size());
   double t_phase = 0.0;
   for (std::size_t p = 0; p < input_.phases.size(); ++p) {
     const SupportPhase& phase = input_.phases[p];
@@ -64,8 +77,8 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
     for (const Vector3& v : phase.polygon) centroid += v;
     if (!phase.polygon.empty()) centroid /= static_cast<double>(phase.polygon.size());
     data.plane.origin = centroid;
-    data.half_planes = supportHalfPlanes(phase.polygon, data.plane,
-                                         config_.zmp_margin + config_.zmp_sample_margin);
+    supportHalfPlanes(phase.polygon, data.plane, config_.zmp_margin + config_.zmp_sample_margin,
+                      data.half_planes, vertex_scratch_);
     data.soft = phase.polygon.size() < 3;
     t_phase += phase.duration;
   }
@@ -124,7 +137,8 @@ void MotionProblem::buildParameterization() {
   // Knot states: free unless fixed by a flight phase next to the knot.
   A_eq_.resize(0, 0);
   b_eq_.resize(0);
-  knot_affine_.assign(nd, std::vector<Affine>(3 * (n + 1)));
+  resizeKeepingStorage(knot_affine_, spare_affine_, nd);
+  for (std::vector<Affine>& K : knot_affine_) K.assign(3 * (n + 1), Affine{});
   int next = 0;
   knot_owner_.clear();
   int owner_dof = 0, owner_knot = 0;
@@ -255,9 +269,12 @@ void MotionProblem::buildCost() {
   for (int i = 0; i < n * nd; ++i) {
     const CoefficientMap& m = maps_[i];
     const auto Z = m.Z.leftCols(m.count);
-    const Eigen::MatrixXd ZtQ = Z.transpose() * Q_block_[i];
-    const Eigen::MatrixXd ZtQZ = ZtQ * Z;
-    const Eigen::VectorXd gz = ZtQ * m.offset + Z.transpose() * c_block_[i];
+    // At most 6 x 6: storage of fixed maximum size, no heap.
+    using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    const Block ZtQ = Z.transpose() * Q_block_[i];
+    const Block ZtQZ = ZtQ * Z;
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> gz =
+        ZtQ * m.offset + Z.transpose() * c_block_[i];
     for (int a = 0; a < m.count; ++a) {
       g_(m.index[a]) += gz(a);
       for (int b = 0; b < m.count; ++b) H_(m.index[a], m.index[b]) += ZtQZ(a, b);
@@ -277,7 +294,8 @@ void MotionProblem::buildRows() {
   const int nd = static_cast<int>(dofs_.size());
   const int ns = static_cast<int>(samples_.size());
   int next_slack = n_spline_;
-  std::vector<std::pair<int, RowType>> slacks;  // (variable, what it softens)
+  std::vector<std::pair<int, RowType>>& slacks = slacks_;  // (variable, what it softens)
+  slacks.clear();
   auto newSlack = [&](RowType what) {
     slacks.emplace_back(next_slack, what);
     return next_slack++;
@@ -401,7 +419,8 @@ void MotionProblem::computeStates(const VectorX& x) {
 }
 
 double MotionProblem::quadraticCost(const VectorX& x) const {
-  return 0.5 * x.dot(H_ * x) + g_.dot(x) + f0_;
+  Hx_.noalias() = H_ * x;  // into scratch: no temporary
+  return 0.5 * x.dot(Hx_) + g_.dot(x) + f0_;
 }
 
 double MotionProblem::penalty(const VectorX& c) const {
@@ -537,7 +556,8 @@ void MotionProblem::initialPoint(const PiecewiseQuintic* guess, VectorX& x) {
   x.setZero(n_variables_);
   if (guess != nullptr && guess->empty()) guess = nullptr;
   // Knot states of the guess (regularizer where the guess does not reach).
-  std::vector<MotionState> knots(n + 1);
+  std::vector<MotionState>& knots = knot_states_;
+  knots.resize(n + 1);
   for (int i = 0; i <= n; ++i) {
     const double t_rel =
         i < n ? segments_[i].start : segments_[n - 1].start + segments_[n - 1].duration;

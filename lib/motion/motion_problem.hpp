@@ -20,6 +20,7 @@
 // w d^2 with d the ZMP's signed distance to the line: smooth, so its Gauss-Newton model in the
 // SQP is exact. Such rows carry penalty > 0.
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "stride/motion/horizon.hpp"
@@ -172,6 +173,14 @@ class MotionProblem {
   std::vector<Eigen::Matrix<double, 6, 6>> Q_block_;  // coefficient-space cost per (k, dof)
   std::vector<SplineCoefficients> c_block_;
   VectorX c_scratch_;
+  // Scratch and parked storage of build() and the evaluations (per tick: no heap once grown).
+  mutable VectorX Hx_;
+  std::vector<SupportPhase> spare_phases_;
+  std::vector<PhaseData> spare_phase_data_;
+  std::vector<std::vector<Affine>> spare_affine_;
+  std::vector<Vector3> vertex_scratch_;
+  std::vector<std::pair<int, RowType>> slacks_;
+  std::vector<MotionState> knot_states_;
 };
 
 }  // namespace stride::motion

@@ -1,6 +1,7 @@
 #include "stride/motion/path_regularizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -112,31 +113,58 @@ Matrix3 yawRotation(double yaw) {
 }  // namespace
 
 TerrainPlane stancePlaneAtStart(const MotionInput& input) {
-  std::vector<Vector3> points;
   const int n = legCount(input);
-  for (int leg = 0; leg < n; ++leg) {
-    if (auto l = legAt(input, leg, 0.0)) points.push_back(l->p_stance);
+  if (n > kMaxPlanePoints) {
+    std::vector<Vector3> points;
+    for (int leg = 0; leg < n; ++leg) {
+      if (auto l = legAt(input, leg, 0.0)) points.push_back(l->p_stance);
+    }
+    return fitPlane(points);
   }
-  return fitPlane(points);
+  std::array<Vector3, kMaxPlanePoints> points;  // per tick: no heap
+  int count = 0;
+  for (int leg = 0; leg < n; ++leg) {
+    if (auto l = legAt(input, leg, 0.0)) points[count++] = l->p_stance;
+  }
+  return fitPlane(points.data(), count);
 }
 
 TerrainPlane adaptedPlaneAt(const MotionInput& input, double t) {
-  std::vector<AdaptedPlaneLeg> legs;
   const int n = legCount(input);
-  for (int leg = 0; leg < n; ++leg) {
-    if (auto l = legAt(input, leg, t)) {
-      legs.push_back({l->p_stance, l->p_touchdown.z(), l->alpha});
+  if (n > kMaxPlanePoints) {
+    std::vector<AdaptedPlaneLeg> legs;
+    for (int leg = 0; leg < n; ++leg) {
+      if (auto l = legAt(input, leg, t)) {
+        legs.push_back({l->p_stance, l->p_touchdown.z(), l->alpha});
+      }
     }
+    return adaptedPlane(legs);
   }
-  return adaptedPlane(legs);
+  std::array<AdaptedPlaneLeg, kMaxPlanePoints> legs;  // per tick: no heap
+  int count = 0;
+  for (int leg = 0; leg < n; ++leg) {
+    if (auto l = legAt(input, leg, t)) legs[count++] = {l->p_stance, l->p_touchdown.z(), l->alpha};
+  }
+  return adaptedPlane(legs.data(), count);
 }
 
 PathRegularizer buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& segments,
                                      const TorsoControl& torso, const Vector6& zeta_0) {
   PathRegularizer out;
+  buildPathRegularizer(input, segments, torso, zeta_0, out);
+  return out;
+}
+
+void buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& segments,
+                          const TorsoControl& torso, const Vector6& zeta_0, PathRegularizer& out) {
   const int n = static_cast<int>(segments.size());
-  if (n == 0) return out;
-  std::vector<double> knots(n + 1);
+  out.path.segments().clear();
+  out.knot_planes.clear();
+  out.zeta_final.setZero();
+  out.zeta_dot_final.setZero();
+  if (n == 0) return;
+  std::vector<double>& knots = out.knot_times;
+  knots.resize(n + 1);
   for (int k = 0; k < n; ++k) knots[k] = segments[k].start;
   knots[n] = segments[n - 1].start + segments[n - 1].duration;
 
@@ -146,7 +174,8 @@ PathRegularizer buildPathRegularizer(const MotionInput& input, const std::vector
   const int legs = legCount(input);
 
   // Knot positions of the six coordinates.
-  std::vector<Vector6> pos(n + 1);
+  std::vector<Vector6>& pos = out.knot_position;
+  pos.resize(n + 1);
   out.knot_planes.resize(n + 1);
   TerrainPlane plane = torso.initialized() ? torso.plane() : adaptedPlaneAt(input, 0.0);
   for (int i = 0; i <= n; ++i) {
@@ -184,7 +213,8 @@ PathRegularizer buildPathRegularizer(const MotionInput& input, const std::vector
   }
 
   // Central differences for the velocities.
-  std::vector<Vector6> vel(n + 1);
+  std::vector<Vector6>& vel = out.knot_velocity;
+  vel.resize(n + 1);
   for (int i = 0; i <= n; ++i) {
     const int a = std::max(0, i - 1), b = std::min(n, i + 1);
     vel[i] = (pos[b] - pos[a]) / (knots[b] - knots[a]);
@@ -212,7 +242,6 @@ PathRegularizer buildPathRegularizer(const MotionInput& input, const std::vector
   out.zeta_final.head<2>() = zeta_0.head<2>() + p_f.head<2>();
   out.zeta_dot_final = vel[n];
   out.zeta_dot_final.head<2>() = (yawRotation(psi_0 + tau * omega) * v_heading).head<2>();
-  return out;
 }
 
 }  // namespace stride::motion

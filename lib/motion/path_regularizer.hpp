@@ -20,6 +20,9 @@ struct PathRegularizer {
   Vector6 zeta_final = Vector6::Zero();  // Eq. 4.12 and the final orientation
   Vector6 zeta_dot_final = Vector6::Zero();
   std::vector<TerrainPlane> knot_planes;  // filtered torso planes at the knots
+  // The knots (relative times) and the path's position and velocity there.
+  std::vector<double> knot_times;
+  std::vector<Vector6> knot_position, knot_velocity;
 };
 
 // The raw plane through the most recent stance position of every known leg at the plan start
@@ -32,5 +35,8 @@ TerrainPlane adaptedPlaneAt(const MotionInput& input, double t);
 // zeta_0 is the initial state (Eq. 4.11's blend), torso holds the filtered plane at the start.
 PathRegularizer buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& segments,
                                      const TorsoControl& torso, const Vector6& zeta_0);
+// The same into out, reusing its storage (per tick: no heap once it has grown).
+void buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& segments,
+                          const TorsoControl& torso, const Vector6& zeta_0, PathRegularizer& out);
 
 }  // namespace stride::motion

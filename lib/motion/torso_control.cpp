@@ -1,28 +1,30 @@
 #include "stride/motion/torso_control.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/SVD>
 
 namespace stride::motion {
 
-TerrainPlane fitPlane(const std::vector<Vector3>& points) {
+namespace {
+
+// Centred least squares on F of any Eigen type (fixed maximum size: no heap).
+template <class MatrixF, class VectorPsi>
+TerrainPlane fitCentred(const Vector3* points, int n, MatrixF& F, VectorPsi& psi) {
   TerrainPlane plane;
-  const int n = static_cast<int>(points.size());
   if (n == 0) return plane;
   Vector3 mean = Vector3::Zero();
-  for (const Vector3& p : points) mean += p;
+  for (int i = 0; i < n; ++i) mean += points[i];
   mean /= n;
   // Centred least squares: the offset d is exact for the mean, so only (a, b) need F^+; for
   // three or more non-collinear points this is the ordinary solution of Eq. 4.2.
-  Eigen::MatrixXd F(n, 2);
-  Eigen::VectorXd psi(n);
   for (int i = 0; i < n; ++i) {
     F(i, 0) = points[i].x() - mean.x();
     F(i, 1) = points[i].y() - mean.y();
     psi(i) = points[i].z() - mean.z();
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(F, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Eigen::JacobiSVD<MatrixF> svd(F, Eigen::ComputeThinU | Eigen::ComputeThinV);
   svd.setThreshold(1e-9);
   const Eigen::Vector2d ab = svd.solve(psi);
   plane.a = ab(0);
@@ -31,7 +33,41 @@ TerrainPlane fitPlane(const std::vector<Vector3>& points) {
   return plane;
 }
 
+}  // namespace
+
+TerrainPlane fitPlane(const Vector3* points, int n) {
+  if (n <= kMaxPlanePoints) {
+    // Per-tick path: storage of fixed maximum size, so the fit allocates nothing.
+    Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxPlanePoints, 2> F(n, 2);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPlanePoints, 1> psi(n);
+    return fitCentred(points, n, F, psi);
+  }
+  Eigen::MatrixXd F(n, 2);
+  Eigen::VectorXd psi(n);
+  return fitCentred(points, n, F, psi);
+}
+
+TerrainPlane fitPlane(const std::vector<Vector3>& points) {
+  return fitPlane(points.data(), static_cast<int>(points.size()));
+}
+
+TerrainPlane adaptedPlane(const AdaptedPlaneLeg* legs, int n) {
+  if (n > kMaxPlanePoints) {
+    return adaptedPlane(std::vector<AdaptedPlaneLeg>(legs, legs + n));
+  }
+  std::array<Vector3, kMaxPlanePoints> points;
+  for (int i = 0; i < n; ++i) {
+    const AdaptedPlaneLeg& leg = legs[i];
+    const double z = (1.0 - leg.alpha) * leg.p_stance.z() + leg.alpha * leg.z_foothold;
+    points[i] = Vector3(leg.p_stance.x(), leg.p_stance.y(), z);
+  }
+  return fitPlane(points.data(), n);
+}
+
 TerrainPlane adaptedPlane(const std::vector<AdaptedPlaneLeg>& legs) {
+  if (static_cast<int>(legs.size()) <= kMaxPlanePoints) {
+    return adaptedPlane(legs.data(), static_cast<int>(legs.size()));
+  }
   std::vector<Vector3> points;
   points.reserve(legs.size());
   for (const AdaptedPlaneLeg& leg : legs) {

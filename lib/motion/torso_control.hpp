@@ -24,6 +24,9 @@ struct TerrainPlane {
 // non-collinear points the slope across the points is the minimum-norm one (zero), the offset
 // fits their mean; no points gives the plane z = 0.
 TerrainPlane fitPlane(const std::vector<Vector3>& points);
+// The same for points[0 .. n); allocation-free for n <= kMaxPlanePoints (per-tick path).
+inline constexpr int kMaxPlanePoints = 16;
+TerrainPlane fitPlane(const Vector3* points, int n);
 
 // One leg's input to the adapted plane: its most recent stance position, the height of its
 // target foothold and its swing phase alpha in [0, 1] (0 in stance or at lift-off).
@@ -35,6 +38,7 @@ struct AdaptedPlaneLeg {
 
 // The adapted plane: psi'_i = (1 - alpha_i) z_st,i + alpha_i z_fh,i, pi-hat' = F^+ psi'.
 TerrainPlane adaptedPlane(const std::vector<AdaptedPlaneLeg>& legs);
+TerrainPlane adaptedPlane(const AdaptedPlaneLeg* legs, int n);  // no heap for n <= 16
 
 // Pitch of the plane along the heading psi_h (R = Rz Ry Rx: a positive pitch points the nose
 // down, so climbing along the heading gives a negative pitch).

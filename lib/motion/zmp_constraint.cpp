@@ -22,9 +22,16 @@ ZmpHalfPlane makeHalfPlane(const Vector3& d, const Vector3& v, const SupportPlan
 std::vector<ZmpHalfPlane> supportHalfPlanes(const std::vector<Vector3>& polygon,
                                             const SupportPlane& plane, double margin) {
   std::vector<ZmpHalfPlane> out;
+  std::vector<Vector3> scratch;
+  supportHalfPlanes(polygon, plane, margin, out, scratch);
+  return out;
+}
+
+void supportHalfPlanes(const std::vector<Vector3>& polygon, const SupportPlane& plane,
+                       double margin, std::vector<ZmpHalfPlane>& out, std::vector<Vector3>& v) {
+  out.clear();
+  v.clear();
   const Vector3& n = plane.normal;
-  std::vector<Vector3> v;
-  v.reserve(polygon.size());
   for (const Vector3& p : polygon) v.push_back(p - n * n.dot(p - plane.origin));
   const int m = static_cast<int>(v.size());
   if (m >= 3) {
@@ -57,7 +64,6 @@ std::vector<ZmpHalfPlane> supportHalfPlanes(const std::vector<Vector3>& polygon,
       out.push_back(makeHalfPlane(d, v[0], plane, 0.0));
     }
   }
-  return out;
 }
 
 Vector3 zmpPosition(const SupportPlane& plane, const MotionState& state, const Vector3& L_dot,

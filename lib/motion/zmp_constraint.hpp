@@ -45,6 +45,10 @@ struct ZmpHalfPlane {
 // motion problem softens the sides of a line and all four rows of a point, not a line's caps.
 std::vector<ZmpHalfPlane> supportHalfPlanes(const std::vector<Vector3>& polygon,
                                             const SupportPlane& plane, double margin);
+// The same into out; `scratch` holds the projected vertices (both reuse their storage).
+void supportHalfPlanes(const std::vector<Vector3>& polygon, const SupportPlane& plane,
+                       double margin, std::vector<ZmpHalfPlane>& out,
+                       std::vector<Vector3>& scratch);
 
 // The ZMP (Eq. 4.19) as a point in W on the support plane. L_dot from angularMomentumRate.
 Vector3 zmpPosition(const SupportPlane& plane, const MotionState& state, const Vector3& L_dot,

@@ -4,3 +4,6 @@ stride_add_gtest(NAME stride_test_motion SOURCES
   torso_control_test.cpp
   motion_problem_test.cpp
   motion_planner_test.cpp)
+
+# Per-tick allocations of MotionPlanner::plan, counted by a malloc interposed in its own binary.
+stride_add_gtest(NAME stride_test_motion_alloc SOURCES no_malloc_test.cpp)

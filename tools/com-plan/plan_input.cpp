@@ -6,6 +6,7 @@
 #include <string>
 
 #include "stride/motion/euler_zyx.hpp"
+#include "stride/motion/storage_reuse.hpp"
 #include "stride/robot/configuration.hpp"
 
 namespace stride::complan {
@@ -244,7 +245,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
   // Support phases from the tick on (a schedule made at an earlier tick is cut at now).
   int count = 0;
   const unsigned n = schedule.support() == nullptr ? 0u : schedule.support()->size();
-  if (input.phases.size() < n) input.phases.resize(n);
+  if (input.phases.size() < n) motion::resizeKeepingStorage(input.phases, spare_phases_, n);
   for (unsigned k = 0; k < n; ++k) {
     const fb::SupportPolygon& p = *schedule.support()->Get(k);
     const double start = std::max(p.interval()->start(), now);
@@ -275,7 +276,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
       phase.stance.push_back(foot);
     }
   }
-  input.phases.resize(count);
+  motion::resizeKeepingStorage(input.phases, spare_phases_, count);
 }
 
 flatbuffers::Offset<fb::MotionPlan> buildMotionPlan(flatbuffers::FlatBufferBuilder& fbb,

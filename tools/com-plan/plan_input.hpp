@@ -59,6 +59,7 @@ class PlanInputBuilder {
   bool have_last_stance_ = false;
   Vector6 zeta_ = Vector6::Zero();
   Vector6 zeta_dot_ = Vector6::Zero();
+  std::vector<motion::SupportPhase> spare_phases_;  // phases' storage kept between ticks
 };
 
 // The MotionPlan payload of a result: mode "optimization" or "torso", the 6-D quintic
