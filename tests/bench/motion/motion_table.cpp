@@ -7,7 +7,8 @@
 //
 // Each tick plans 20 ms after the previous one with the measured state on the previous plan (the
 // robot tracked it), the way com-plan runs in the loop; times are the thread's CPU time in
-// MotionPlanner::plan (problem build + solve): on a shared machine wall clock measures the load.
+// MotionPlanner::plan (problem build + solve), then the same solves' wall-clock times (on a
+// shared machine wall clock also measures the load).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -24,8 +25,10 @@ using namespace stride::motion;
 namespace {
 
 struct Cell {
-  double median_ms = 0.0;
+  double median_ms = 0.0;  // CPU
   double max_ms = 0.0;
+  double wall_median_ms = 0.0;
+  double wall_max_ms = 0.0;
   double mean_iterations = 0.0;
   int failures = 0;
   SolveInfo last;
@@ -38,7 +41,7 @@ Cell run(const test::GaitSpec& gait, DofSelection dofs, KinematicConstraints kin
   config.kinematics = kin;
   config.solver = solver;
   MotionPlanner planner(test::quadruped().model, config);
-  std::vector<double> times;
+  std::vector<double> times, wall;
   Cell cell;
   PiecewiseQuintic previous;
   for (int k = 0; k < ticks; ++k) {
@@ -48,22 +51,31 @@ Cell run(const test::GaitSpec& gait, DofSelection dofs, KinematicConstraints kin
       s.input.zeta = m.position;
       s.input.zeta_dot = m.velocity;
     }
-    timespec a{}, b{};
+    timespec a{}, b{}, wa{}, wb{};
+    clock_gettime(CLOCK_MONOTONIC, &wa);
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
     const MotionResult& r = planner.plan(s.input);
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
+    clock_gettime(CLOCK_MONOTONIC, &wb);
     const double ms = (b.tv_sec - a.tv_sec) * 1e3 + (b.tv_nsec - a.tv_nsec) * 1e-6;
+    const double wall_ms = (wb.tv_sec - wa.tv_sec) * 1e3 + (wb.tv_nsec - wa.tv_nsec) * 1e-6;
     previous = r.trajectory;
-    if (k > 0) times.push_back(ms);  // the first tick is a cold start
+    if (k > 0) {  // the first tick is a cold start
+      times.push_back(ms);
+      wall.push_back(wall_ms);
+    }
     if (r.solve.status != SolveStatus::kOptimal) ++cell.failures;
     cell.mean_iterations += r.solve.iterations;
     cell.last = r.solve;
   }
   cell.mean_iterations /= ticks;
   std::sort(times.begin(), times.end());
+  std::sort(wall.begin(), wall.end());
   if (!times.empty()) {
     cell.median_ms = times[times.size() / 2];
     cell.max_ms = times.back();
+    cell.wall_median_ms = wall[wall.size() / 2];
+    cell.wall_max_ms = wall.back();
   }
   return cell;
 }
@@ -116,6 +128,25 @@ int main(int argc, char** argv) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.2f/%.2f (%.1f)%s", c.median_ms, c.max_ms, c.mean_iterations,
                     c.failures > 0 ? "!" : "");
+      std::printf(" %20s", buf);
+    }
+    std::printf("\n");
+    ++g;
+  }
+  std::printf("\nThe same solves, wall-clock time [ms] median / max (the machine's load shows)\n");
+  std::printf("%-22s", "gait");
+  for (const char* d : {"xyz", "6dof"}) {
+    for (KinematicConstraints kin : kins) {
+      std::printf(" %20s", (std::string(d) + "/" + kinName(kin)).c_str());
+    }
+  }
+  std::printf("\n");
+  g = 0;
+  for (const test::GaitSpec& gait : test::allGaits()) {
+    std::printf("%-22s", gait.name.c_str());
+    for (const Cell& c : cells[g]) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.2f/%.2f", c.wall_median_ms, c.wall_max_ms);
       std::printf(" %20s", buf);
     }
     std::printf("\n");
