@@ -415,8 +415,9 @@ Report RecordEvaluator::finish() const {
     r.success = true;
   } else if (has("goal_missed")) {
     r.success = false;
-  } else if (sc != nullptr && m.any_state) {
-    bool ok = !sc->goal || sc->goal->contains(m.last_xy.x(), m.last_xy.y());
+  } else if (sc != nullptr) {
+    // A record without a single RobotState (the loop broke at once) reached nothing.
+    bool ok = m.any_state && (!sc->goal || sc->goal->contains(m.last_xy.x(), m.last_xy.y()));
     if (sc->duration) ok = ok && m.last_stamp >= *sc->duration - kEndTolerance;
     r.success = ok;
   }

@@ -240,6 +240,11 @@ TEST(RecordReport, SuccessFromTheScenarioGoal) {
   EXPECT_EQ(r.evaluate(o).success, false);
   o.scenario = parseScenarioEvent("name=walk duration=2 goal_x=2.5,inf");  // record cut short
   EXPECT_EQ(r.evaluate(o).success, false);
+  // A record that broke before its first RobotState reached nothing.
+  Record empty;
+  empty.robotModel();
+  EXPECT_EQ(empty.evaluate(o).success, false);
+  EXPECT_FALSE(empty.evaluate().success.has_value());
   // The record's own scenario Event wins over the option.
   Record with_event;
   with_event.event(0, "scenario", "name=from-record goal_x=0,1");
