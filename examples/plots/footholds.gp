@@ -11,7 +11,7 @@ set multiplot layout ((n + 1) / 2),2 title "Footholds: LIP against terrain-adapt
 set grid
 set xlabel "x (m)"
 set ylabel "z (m)"
-set key outside right top vertical
+set key inside top left opaque
 do for [i = 1:n] {
   b = 3 + 4 * (i - 1)
   plot data using b:(column(b + 1)) with points pt 6 ps 0.6 title word(legs, i)." LIP", \
