@@ -36,12 +36,22 @@ foreach(tool simulate footholds com-plan wbc-step)
   endif()
 endforeach()
 
-# footholds runs as a child process on streams the test builds (tests/tools/footholds_test.cpp).
+# footholds runs as a child process on streams the test builds (tests/tools/footholds_test.cpp)
+# and, when simulate is built, on a simulate --hold recording.
 if(TARGET footholds)
-  stride_add_gtest(NAME stride_test_tools_footholds SOURCES footholds_test.cpp)
+  set(footholds_tests footholds_test.cpp)
+  if(TARGET simulate)
+    list(APPEND footholds_tests footholds_pipeline_test.cpp)
+  endif()
+  stride_add_gtest(NAME stride_test_tools_footholds SOURCES ${footholds_tests})
   target_compile_definitions(stride_test_tools_footholds PRIVATE
     FOOTHOLDS_BINARY="$<TARGET_FILE:footholds>")
   add_dependencies(stride_test_tools_footholds footholds)
+  if(TARGET simulate)
+    target_compile_definitions(stride_test_tools_footholds PRIVATE
+      SIMULATE_BINARY="$<TARGET_FILE:simulate>")
+    add_dependencies(stride_test_tools_footholds simulate)
+  endif()
 endif()
 
 # com-plan runs as a child process on streams the test makes (the example robot, lib/gait's

@@ -1,6 +1,6 @@
 // The footholds binary run as a child process on streams built here for the anymal_class robot:
-// on flat ground at zero velocity the optimized footholds are the default stance (the hips
-// projected onto the ground, computed here from the robot model), a commanded velocity moves
+// on flat ground at zero velocity the optimized footholds are the default stance (the robot's
+// nominal stance, computed here with lib/robot's forward kinematics), a commanded velocity moves
 // the LIP footholds by Eq. 3.1's feed-forward term, an unsafe strip in score_binary is stepped
 // over with the safety margin kept, each tick gets ContactSchedule, Footholds and
 // SwingTrajectories with the tick's stamp and seq before its RobotState, everything else passes
@@ -20,6 +20,8 @@
 #include "stride/common/grid_view.hpp"
 #include "stride/common/types.hpp"
 #include "stride/io/frame_builder.hpp"
+#include "stride/robot/configuration.hpp"
+#include "stride/robot/kinematics.hpp"
 #include "stride/robot/robot_files.hpp"
 #include "stride/robot/urdf_loader.hpp"
 
@@ -50,6 +52,19 @@ Matrix3X hips(const Vector3& p_w_base) {
   return h;
 }
 
+// Where the feet of the robot's nominal stance are (W, on z = 0) with its base at p, level:
+// the config's nominal joint positions through lib/robot's forward kinematics.
+Matrix3X nominalStance(const Vector3& p_w_base) {
+  robot::KinematicsWorkspace kin(model());
+  robot::computeForwardKinematics(model(), kin, robot::nominalConfiguration(model()));
+  Matrix3X s(3, model().numLegs());
+  for (int i = 0; i < model().numLegs(); ++i) {
+    s.col(i) = p_w_base + robot::getFootPositionBase(model(), kin, i);
+    s(2, i) = 0.0;
+  }
+  return s;
+}
+
 fb::Vec3 vec(const Vector3& v) {
   return fb::Vec3(v.x(), v.y(), v.z());
 }
@@ -57,12 +72,12 @@ Vector3 vec(const fb::Vec3* v) {
   return Vector3(v->x(), v->y(), v->z());
 }
 
-// The robot standing: base at (x, 0, 0.5) moving at v_x, feet on z = 0 under the hips plus
-// foot_dx along x, all in contact.
+// The robot standing: base at (x, 0, 0.5) moving at v_x, feet on z = 0 where its nominal
+// stance puts them plus foot_dx along x, all in contact.
 io::Frame state(double stamp, std::uint64_t seq, double x = 0.0, double v_x = 0.0,
                 double foot_dx = 0.0, int feet = -1) {
   const Vector3 base(x, 0.0, kBaseHeight);
-  const Matrix3X h = hips(base);
+  const Matrix3X h = nominalStance(base);
   io::FrameBuilder b;
   std::vector<flatbuffers::Offset<fb::FootState>> foot;
   const int n = feet < 0 ? model().numLegs() : feet;
@@ -169,7 +184,9 @@ TEST(Footholds, FlatGroundZeroVelocityGivesTheDefaultStance) {
     EXPECT_TRUE(r.err.empty()) << r.err;
     const auto fh = ofType(test::decode(r.out), fb::Payload::Footholds);
     ASSERT_EQ(fh.size(), 5u);
-    const Matrix3X h = hips(Vector3(0, 0, kBaseHeight));
+    // The default footholds (thesis 3.2: a constant offset from the projected hips) are the
+    // robot's nominal stance, where its feet stand.
+    const Matrix3X h = nominalStance(Vector3(0, 0, kBaseHeight));
     for (const io::Frame& f : fh) {
       const fb::Footholds& p = *f.payload<fb::Footholds>();
       EXPECT_EQ(p.terrain(), with_map);
@@ -179,11 +196,11 @@ TEST(Footholds, FlatGroundZeroVelocityGivesTheDefaultStance) {
       ASSERT_EQ(p.legs()->size(), 4u);
       for (int i = 0; i < 4; ++i) {
         const fb::LegFoothold* leg = p.legs()->Get(i);
-        const Vector3 under_hip(h(0, i), h(1, i), 0.0);
-        EXPECT_LT((vec(leg->nominal()) - under_hip).norm(), 1e-9) << i;
-        EXPECT_LT((vec(leg->lip()) - under_hip).norm(), 1e-9) << i;
-        EXPECT_LT((vec(leg->corrected()) - under_hip).norm(), 1e-9) << i;
-        EXPECT_LT((vec(leg->optimized()) - under_hip).norm(), 1e-9) << i;
+        const Vector3 stance = h.col(i);
+        EXPECT_LT((vec(leg->nominal()) - stance).norm(), 1e-9) << i;
+        EXPECT_LT((vec(leg->lip()) - stance).norm(), 1e-9) << i;
+        EXPECT_LT((vec(leg->corrected()) - stance).norm(), 1e-9) << i;
+        EXPECT_LT((vec(leg->optimized()) - stance).norm(), 1e-9) << i;
         EXPECT_TRUE(std::isnan(leg->edge()->x()));
         EXPECT_FALSE(leg->step_over());
       }
@@ -276,9 +293,10 @@ TEST(Footholds, CommandedVelocityMovesTheLipFootholdsByTheFeedForwardTerm) {
 }
 
 TEST(Footholds, UnsafeStripIsSteppedOverKeepingTheMargin) {
-  // The feet stand 10 cm behind the hips; the cells around the front hips' x are unsafe, so
-  // the front legs' LIP footholds lie on the strip with the feet within d_crit of it: Eq. 3.6.
-  const Matrix3X h = hips(Vector3(0, 0, kBaseHeight));
+  // The feet stand 10 cm behind their nominal stance; the cells around the front feet's nominal
+  // x are unsafe, so the front legs' LIP footholds lie on the strip with the feet within d_crit
+  // of it: Eq. 3.6.
+  const Matrix3X h = nominalStance(Vector3(0, 0, kBaseHeight));
   const double front = h(0, 0), from = front - 0.04, to = front + 0.04, margin = 0.05;
   MapSpec spec;
   spec.strip_from = from;
@@ -331,11 +349,11 @@ Vector3 swingAt(const fb::SwingTrajectory& t, double time) {
 }
 
 TEST(Footholds, SwingOverAFifteenCentimetreStepClearsItByTheClearance) {
-  // The feet stand 15 cm behind the hips on the floor, a 15 cm step rises 8 cm behind the
-  // hips: LF and RH (in the air from t = 0, trot) swing from the floor onto the step. The
-  // trajectory, evaluated from the frame's coefficients, stays `clearance` above the map's
-  // cells during the transfer and never goes into the map.
-  const Matrix3X h = hips(Vector3(0, 0, kBaseHeight));
+  // The feet stand 15 cm behind their nominal stance on the floor, a 15 cm step rises 8 cm
+  // behind the front feet's nominal x: LF and RH (in the air from t = 0, trot) swing from the floor
+  // onto the step. The trajectory, evaluated from the frame's coefficients, stays `clearance` above
+  // the map's cells during the transfer and never goes into the map.
+  const Matrix3X h = nominalStance(Vector3(0, 0, kBaseHeight));
   MapSpec spec;
   spec.step_x = h(0, 0) - 0.08;
   spec.step_height = 0.15;
@@ -451,6 +469,19 @@ TEST(Footholds, ConfigSetsThePlannerAndRejectsUnknownKeys) {
   const auto fh = ofType(out, fb::Payload::Footholds);
   const Matrix3X h = hips(Vector3(0, 0, kBaseHeight));
   EXPECT_NEAR(fh[0].payload<fb::Footholds>()->legs()->Get(0)->nominal()->x(), h(0, 0) + 0.05, 1e-9);
+  // default_stance: hip puts the default footholds right under the hips.
+  const std::string under = dir + "/footholds_hip.yaml";
+  std::ofstream(under) << "footholds: {default_stance: hip}\n";
+  const ProcessResult r_hip = footholds({"--config", under}, stream(in));
+  ASSERT_EQ(r_hip.status, 0) << r_hip.err;
+  const auto fh_hip = ofType(test::decode(r_hip.out), fb::Payload::Footholds);
+  ASSERT_EQ(fh_hip.size(), 1u);
+  for (int i = 0; i < 4; ++i) {
+    const Vector3 under_hip(h(0, i), h(1, i), 0.0);
+    EXPECT_LT(
+        (vec(fh_hip[0].payload<fb::Footholds>()->legs()->Get(i)->nominal()) - under_hip).norm(),
+        1e-9);
+  }
   expectOneLine(footholds({"--config", bad}, stream(in)), 64, "safety_margn: unknown key");
   expectOneLine(footholds({"--gait", "gallop"}, stream(in)), 64, "--gait gallop");
 }

@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
   Stats stats;
   t.onTick([&](const tool::Tick& tick, tool::Emitter& out) {
     const robot::RobotModel& model = robot.require(tick);
-    if (robot.changed() || !builder) {
+    const bool new_robot = robot.changed() || !builder;
+    if (new_robot) {
       builder = std::make_unique<complan::PlanInputBuilder>(model);
       motion::MotionConfig c = settings.motion;
       if (!settings.nominal_height_given) {
@@ -165,8 +166,13 @@ int main(int argc, char** argv) {
     builder->checkState(tick.state());
     const io::Frame* schedule = tick.latestFrame(fb::Payload::ContactSchedule);
     const io::Frame* footholds = tick.latestFrame(fb::Payload::Footholds);
-    if (schedule != nullptr && tick.isNew<fb::ContactSchedule>()) builder->checkSchedule(*schedule);
-    if (footholds != nullptr && tick.isNew<fb::Footholds>()) builder->checkFootholds(*footholds);
+    // Each frame is checked when it arrives, and again against a new robot.
+    if (schedule != nullptr && (new_robot || tick.isNew<fb::ContactSchedule>())) {
+      builder->checkSchedule(*schedule);
+    }
+    if (footholds != nullptr && (new_robot || tick.isNew<fb::Footholds>())) {
+      builder->checkFootholds(*footholds);
+    }
     // Due ticks depend on seq alone; before the first ContactSchedule there is nothing to plan.
     if (tick.seq() % period != 0 || schedule == nullptr) return;
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 
 #include "common/tool.hpp"
+#include "stride/robot/configuration.hpp"
+#include "stride/robot/kinematics.hpp"
 
 namespace stride::footholds {
 
@@ -57,6 +59,16 @@ void fillPlannerInput(const io::Frame& frame, const robot::RobotModel& model,
     in.p_w_foot.col(leg) = Vector3(fp->x(), fp->y(), fp->z());
     in.foot_contact(leg) = foot->contact();
   }
+}
+
+std::vector<Position> nominalStanceOffsets(const robot::RobotModel& model) {
+  robot::KinematicsWorkspace kin(model);
+  robot::computeForwardKinematics(model, kin, robot::nominalConfiguration(model));
+  std::vector<Position> offsets(model.numLegs());
+  for (int leg = 0; leg < model.numLegs(); ++leg) {
+    offsets[leg] = (robot::getFootPositionBase(model, kin, leg) - model.leg(leg).b_p_hip).head<2>();
+  }
+  return offsets;
 }
 
 MapLayers viewMap(const io::Frame& frame, foothold::TerrainMap& map) {

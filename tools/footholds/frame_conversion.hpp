@@ -21,6 +21,11 @@ namespace stride::footholds {
 void fillPlannerInput(const io::Frame& state, const robot::RobotModel& model,
                       foothold::PlannerInput& in);
 
+// Per leg, the robot's nominal stance (its config's nominal joint positions, lib/robot's
+// nominalConfiguration) as an offset (x, y in the base frame, m) of the foot from its hip: the
+// "constant offset from the projection of the hip" of the default foothold (thesis 3.2).
+std::vector<Position> nominalStanceOffsets(const robot::RobotModel& model);
+
 // Which of the layers footholds reads the map has.
 struct MapLayers {
   bool elevation = false, score_binary = false, normals = false;

@@ -92,8 +92,9 @@ int main(int argc, char** argv) {
         });
     if (known) pc.initial_gait = initial;
     const int legs = model.numLegs();
-    if (!config.default_offset.empty()) {
-      pc.footholds.default_offset.assign(legs, Position::Zero());
+    pc.footholds.default_offset.assign(legs, Position::Zero());
+    if (config.nominal_stance) pc.footholds.default_offset = footholds::nominalStanceOffsets(model);
+    {
       for (const auto& [name, offset] : config.default_offset) {
         const int leg = model.findLeg(name);
         if (leg < 0) {

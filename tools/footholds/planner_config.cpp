@@ -21,6 +21,12 @@ void readConfig(const std::string& path, ToolConfig& config) {
   fh.read("step_over_search", p.step_over_search);
   fh.read("unknown_is_unsafe", p.unknown_is_unsafe);
   fh.read("reach_radius", config.reach_radius);
+  std::string stance = config.nominal_stance ? "nominal" : "hip";
+  fh.read("default_stance", stance);
+  if (stance != "nominal" && stance != "hip") {
+    fh.fail("default_stance", "expected nominal or hip, got '" + stance + "'");
+  }
+  config.nominal_stance = stance == "nominal";
   if (!(config.reach_radius > 0.0)) fh.fail("reach_radius", "must be > 0");
   tool::YamlSection w = fh.section("weights");
   w.read("corrected_x", p.weights.corrected.x());

@@ -5,6 +5,7 @@
 //   horizon
 //   footholds: {feedforward_scale, feedback_gain, edge_weight, edge_sigma, critical_distance,
 //               safety_margin, step_over_search, unknown_is_unsafe, reach_radius,
+//               default_stance: nominal | hip,
 //               weights: {corrected_x, corrected_y, previous_x, previous_y},
 //               default_offset: {<leg name>: {x, y}, ...}}
 //   swing:     {apex_height, clearance, normal_offset, normal_fraction, max_apex_height,
@@ -22,7 +23,10 @@ namespace stride::footholds {
 struct ToolConfig {
   foothold::PlannerConfig planner;
   double reach_radius = 0.2;  // m, inner radius of the octagonal reach polygon
-  // Per leg name, offset (P, m) of the default foothold from the projected hip.
+  // Default footholds: the robot's nominal stance (true) or right under the hips (false).
+  bool nominal_stance = true;
+  // Per leg name, offset (P, m) of the default foothold from the projected hip; replaces the
+  // nominal stance's for that leg.
   std::map<std::string, Position> default_offset;
 };
 
