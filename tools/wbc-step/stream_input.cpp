@@ -1,0 +1,310 @@
+#include "wbc-step/stream_input.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "stride/common/grid_view.hpp"
+#include "stride/robot/configuration.hpp"
+#include "stride/wbc/robot_input.hpp"
+#include "stride/wbc/terrain_normal.hpp"
+#include "stride/wbc/torso_reference.hpp"
+
+namespace stride::wbcstep {
+namespace {
+
+constexpr double kDefaultPeriod = 1.0 / 400.0;  // simulate's default control rate
+constexpr double kMaxPeriod = 0.1;              // a longer gap is a restart, not a period
+
+[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
+  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
+                                                  std::to_string(f.offset()) + ": " + why);
+}
+
+template <class V>
+unsigned sizeOf(const V* v) {
+  return v == nullptr ? 0u : v->size();
+}
+
+Vector3 vec(const fb::Vec3& v) {
+  return Vector3(v.x(), v.y(), v.z());
+}
+
+void checkPolynomial(const io::Frame& f, const std::string& what, const fb::PiecewisePolynomial* p,
+                     int dims) {
+  if (p == nullptr) malformed(f, what + " without trajectory");
+  if (p->dimensions() != dims) {
+    malformed(f, what + " has " + std::to_string(p->dimensions()) + " dimensions, not " +
+                     std::to_string(dims));
+  }
+  const std::size_t n = static_cast<std::size_t>(dims) * (p->degree() + 1u);
+  if (p->segments() == nullptr) return;
+  for (const fb::PolynomialSegment* s : *p->segments()) {
+    if (sizeOf(s->coefficients()) != n) {
+      malformed(f, what + ": a segment has " + std::to_string(sizeOf(s->coefficients())) +
+                       " coefficients, dimensions * (degree + 1) = " + std::to_string(n));
+    }
+    if (!(s->duration() > 0.0)) malformed(f, what + ": a segment with duration <= 0");
+  }
+}
+
+// value, d/dt and d²/dt² of Σ_j c_j τ^(deg − j) (highest power first) by Horner's scheme.
+void horner(const double* c, int degree, double tau, double& v, double& d1, double& d2) {
+  v = d1 = d2 = 0.0;
+  for (int j = 0; j <= degree; ++j) {
+    d2 = d2 * tau + 2.0 * d1;
+    d1 = d1 * tau + v;
+    v = v * tau + c[j];
+  }
+}
+
+const fb::MapLayer* findLayer(const fb::ElevationMap& map, const char* name) {
+  return map.layers() == nullptr ? nullptr : map.layers()->LookupByKey(name);
+}
+
+}  // namespace
+
+bool samplePolynomial(const fb::PiecewisePolynomial& p, double t, int dims, double* value,
+                      double* first, double* second) {
+  const auto* segments = p.segments();
+  if (segments == nullptr || segments->size() == 0) return false;
+  const int degree = p.degree();
+  // The last segment that starts at or before t (the first one before the plan starts).
+  unsigned k = 0;
+  while (k + 1 < segments->size() && segments->Get(k + 1)->start() <= t) ++k;
+  const fb::PolynomialSegment* s = segments->Get(k);
+  double tau = t - s->start();
+  bool hold = false;
+  if (tau < 0.0) {
+    tau = 0.0;
+    hold = true;
+  } else if (tau > s->duration()) {
+    tau = s->duration();
+    hold = k + 1 == segments->size();  // past the end of the plan
+  }
+  const double* c = s->coefficients()->data();
+  for (int d = 0; d < dims; ++d) {
+    double v, d1, d2;
+    horner(c + d * (degree + 1), degree, tau, v, d1, d2);
+    value[d] = v;
+    first[d] = hold ? 0.0 : d1;
+    second[d] = hold ? 0.0 : d2;
+  }
+  return true;
+}
+
+StreamInput::StreamInput(const robot::RobotModel& model)
+    : model_(model),
+      kin_(model),
+      dyn_(model),
+      q_(VectorX::Zero(model.nq())),
+      u_(VectorX::Zero(model.nv())) {}
+
+void StreamInput::checkState(const io::Frame& f) const {
+  const fb::RobotState* s = f.payload<fb::RobotState>();
+  if (s->base_pose() == nullptr) malformed(f, "RobotState without base_pose");
+  const fb::Quat& o = s->base_pose()->orientation();
+  const double n = std::sqrt(o.w() * o.w() + o.x() * o.x() + o.y() * o.y() + o.z() * o.z());
+  if (!(std::abs(n - 1.0) <= 1e-3)) {
+    malformed(f, "RobotState base_pose orientation is not a unit quaternion (norm " +
+                     std::to_string(n) + ")");
+  }
+  const unsigned joints = static_cast<unsigned>(model_.numJoints());
+  const unsigned legs = static_cast<unsigned>(model_.numLegs());
+  if (sizeOf(s->joint_position()) != joints) {
+    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_position())) +
+                     " joint positions, the robot " + std::to_string(joints) + " joints");
+  }
+  if (sizeOf(s->joint_velocity()) != 0 && sizeOf(s->joint_velocity()) != joints) {
+    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_velocity())) +
+                     " joint velocities, the robot " + std::to_string(joints) + " joints");
+  }
+  if (sizeOf(s->feet()) != 0 && sizeOf(s->feet()) != legs) {
+    malformed(f, "RobotState has " + std::to_string(sizeOf(s->feet())) + " feet, the robot " +
+                     std::to_string(legs) + " legs");
+  }
+  // The reader rejects non-finite numbers already; this keeps a NaN from any other path out of
+  // the controller too.
+  bool finite = std::isfinite(n) && std::isfinite(s->base_pose()->position().x()) &&
+                std::isfinite(s->base_pose()->position().y()) &&
+                std::isfinite(s->base_pose()->position().z());
+  for (double v : *s->joint_position()) finite = finite && std::isfinite(v);
+  if (s->joint_velocity() != nullptr)
+    for (double v : *s->joint_velocity()) finite = finite && std::isfinite(v);
+  if (!finite) malformed(f, "RobotState with a non-finite pose or joint value");
+}
+
+void StreamInput::checkPlan(const io::Frame& f) const {
+  checkPolynomial(f, "MotionPlan", f.payload<fb::MotionPlan>()->trajectory(), 6);
+}
+
+void StreamInput::checkSwings(const io::Frame& f) const {
+  const fb::SwingTrajectories* s = f.payload<fb::SwingTrajectories>();
+  if (s->legs() == nullptr) return;
+  for (const fb::SwingTrajectory* leg : *s->legs()) {
+    if (leg->leg() >= model_.numLegs()) {
+      malformed(f, "SwingTrajectories names leg " + std::to_string(leg->leg()) +
+                       ", the robot has " + std::to_string(model_.numLegs()) + " legs");
+    }
+    checkPolynomial(f, "SwingTrajectory of leg " + std::to_string(leg->leg()), leg->trajectory(),
+                    3);
+  }
+}
+
+void StreamInput::checkSchedule(const io::Frame& f) const {
+  const fb::ContactSchedule* s = f.payload<fb::ContactSchedule>();
+  const unsigned legs = static_cast<unsigned>(model_.numLegs());
+  if (sizeOf(s->legs()) != legs) {
+    malformed(f, "ContactSchedule has " + std::to_string(sizeOf(s->legs())) + " legs, the robot " +
+                     std::to_string(legs));
+  }
+}
+
+void StreamInput::checkMap(const io::Frame& f) const {
+  const fb::ElevationMap* m = f.payload<fb::ElevationMap>();
+  const std::size_t cells = static_cast<std::size_t>(m->nx()) * m->ny();
+  for (const char* name : {"normal_x", "normal_y", "normal_z"}) {
+    const fb::MapLayer* layer = findLayer(*m, name);
+    if (layer != nullptr && sizeOf(layer->data()) != cells) {
+      malformed(f, std::string("ElevationMap layer ") + name + " has " +
+                       std::to_string(sizeOf(layer->data())) +
+                       " cells, nx * ny = " + std::to_string(cells));
+    }
+  }
+  if (findLayer(*m, "normal_x") != nullptr && !(m->resolution() > 0.0))
+    malformed(f, "ElevationMap with resolution <= 0");
+}
+
+void StreamInput::build(const tool::Tick& tick, wbc::WbcInput& in) {
+  const fb::RobotState& s = tick.robotState();
+  const int nj = model_.numJoints();
+  const int legs = model_.numLegs();
+  sources_ = InputSources{};
+
+  // q, u (lib/robot's convention: base velocities in base coordinates).
+  const fb::Pose& pose = *s.base_pose();
+  const Quaternion w_q_b = Quaternion(pose.orientation().w(), pose.orientation().x(),
+                                      pose.orientation().y(), pose.orientation().z())
+                               .normalized();
+  robot::setBasePose(vec(pose.position()), w_q_b, q_);
+  for (int j = 0; j < nj; ++j) q_(robot::kNqBase + j) = s.joint_position()->Get(j);
+  Vector3 w_v_b = Vector3::Zero(), w_omega_b = Vector3::Zero();
+  if (const fb::Twist* tw = s.base_twist()) {
+    w_v_b = vec(tw->linear());
+    w_omega_b = vec(tw->angular());
+  }
+  robot::baseVelocityFromWorld(q_, w_v_b, w_omega_b, u_);
+  for (int j = 0; j < nj; ++j) {
+    u_(kDofBase + j) = s.joint_velocity() != nullptr ? s.joint_velocity()->Get(j) : 0.0;
+  }
+  wbc::fillRobotInput(model_, kin_, dyn_, q_, u_, in);
+
+  // Control period from the stamps.
+  const double stamp = tick.stamp();
+  in.dt = kDefaultPeriod;
+  if (have_stamp_ && stamp > last_stamp_ && stamp - last_stamp_ <= kMaxPeriod)
+    in.dt = stamp - last_stamp_;
+  last_stamp_ = stamp;
+  have_stamp_ = true;
+  if (!have_hold_) {
+    p_hold_ = in.p_w_torso;
+    R_hold_ = in.w_R_b;
+    have_hold_ = true;
+  }
+
+  // Torso: the MotionPlan's CoM motion moved to the base origin, or the held first pose.
+  const fb::MotionPlan* plan = tick.latest<fb::MotionPlan>();
+  Vector6 zeta, zeta_dot, zeta_ddot;
+  if (plan != nullptr && plan->trajectory() != nullptr &&
+      samplePolynomial(*plan->trajectory(), stamp, 6, zeta.data(), zeta_dot.data(),
+                       zeta_ddot.data())) {
+    const Vector3 b_p_com =
+        in.w_R_b.transpose() * (robot::getCenterOfMassWorld(model_, kin_) - in.p_w_torso);
+    wbc::setTorsoReference(
+        wbc::shiftTorsoReference(wbc::torsoReferenceFromPlan(zeta, zeta_dot, zeta_ddot), -b_p_com),
+        in);
+    sources_.plan = true;
+  } else {
+    in.p_ref = p_hold_;
+    in.R_ref = R_hold_;
+    in.v_ref.setZero();
+    in.omega_ref.setZero();
+    in.a_ref.setZero();
+    in.omegadot_ref.setZero();
+  }
+
+  // Contacts: the schedule (or all stance) and the sensor (or the plan when there is none).
+  const fb::ContactSchedule* schedule = tick.latest<fb::ContactSchedule>();
+  sources_.schedule = schedule != nullptr;
+  for (int i = 0; i < legs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    bool planned = true;
+    double phase = 0.0;
+    if (schedule != nullptr) {
+      const fb::LegSchedule* leg = schedule->legs()->Get(static_cast<unsigned>(i));
+      planned = leg->contact();
+      phase = std::clamp(leg->phase(), 0.0, 1.0);
+    }
+    in.planned_contact[k] = planned ? 1 : 0;
+    in.swing_phase(i) = planned ? 0.0 : phase;
+    in.measured_contact[k] = s.feet() != nullptr
+                                 ? (s.feet()->Get(static_cast<unsigned>(i))->contact() ? 1 : 0)
+                                 : in.planned_contact[k];
+    // Default swing reference: stay where the foot is.
+    in.p_ref_foot.col(i) = in.p_w_foot.col(i);
+    in.v_ref_foot.col(i).setZero();
+    in.a_ref_foot.col(i).setZero();
+  }
+  if (const fb::SwingTrajectories* swings = tick.latest<fb::SwingTrajectories>();
+      swings != nullptr && swings->legs() != nullptr) {
+    for (const fb::SwingTrajectory* leg : *swings->legs()) {
+      const int i = leg->leg();
+      Vector3 p, v, a;
+      if (samplePolynomial(*leg->trajectory(), stamp, 3, p.data(), v.data(), a.data())) {
+        in.p_ref_foot.col(i) = p;
+        in.v_ref_foot.col(i) = v;
+        in.a_ref_foot.col(i) = a;
+        ++sources_.swing_trajectories;
+      }
+    }
+  }
+
+  // Terrain normals at the feet from the map's normal layers (NaN: the controller falls back to
+  // the plane through the feet).
+  in.normal_w_foot.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (const fb::ElevationMap* map = tick.latest<fb::ElevationMap>()) {
+    const fb::MapLayer* nx = findLayer(*map, "normal_x");
+    const fb::MapLayer* ny = findLayer(*map, "normal_y");
+    const fb::MapLayer* nz = findLayer(*map, "normal_z");
+    if (nx != nullptr && ny != nullptr && nz != nullptr) {
+      GridGeometry g;
+      g.resolution = map->resolution();
+      g.nx = static_cast<int>(map->nx());
+      g.ny = static_cast<int>(map->ny());
+      if (map->origin() != nullptr) g.origin = Position(map->origin()->x(), map->origin()->y());
+      const wbc::NormalLayers layers{LayerView(g, nx->data()->data()),
+                                     LayerView(g, ny->data()->data()),
+                                     LayerView(g, nz->data()->data())};
+      for (int i = 0; i < legs; ++i) {
+        in.normal_w_foot.col(i) = wbc::terrainNormalAt(layers, in.p_w_foot.col(i).head<2>());
+      }
+      sources_.map_normals = true;
+    }
+  }
+}
+
+flatbuffers::Offset<fb::JointCommand> buildJointCommand(flatbuffers::FlatBufferBuilder& fbb,
+                                                        const wbc::WbcOutput& out) {
+  const auto vec = [&](const VectorX& v) {
+    return fbb.CreateVector(v.data(), static_cast<std::size_t>(v.size()));
+  };
+  const auto torque = vec(out.torque);
+  const auto position = vec(out.position);
+  const auto velocity = vec(out.velocity);
+  const auto kp = vec(out.kp);
+  const auto kd = vec(out.kd);
+  return fb::CreateJointCommand(fbb, torque, position, velocity, kp, kd);
+}
+
+}  // namespace stride::wbcstep
