@@ -71,3 +71,17 @@ if(TARGET frames AND TARGET simulate)
     FRAMES_BINARY="$<TARGET_FILE:frames>" SIMULATE_BINARY="$<TARGET_FILE:simulate>")
   add_dependencies(stride_test_tools_report frames simulate)
 endif()
+
+# wbc-step runs as a child process on streams the test makes, and under simulate in the closed
+# loop (standing 10 s with a push: tests/tools/data/stand-push.yaml) when simulate is built.
+if(TARGET wbc-step)
+  stride_add_gtest(NAME stride_test_tools_wbc_step SOURCES wbc_step_test.cpp LIBS stride_tool)
+  target_compile_definitions(stride_test_tools_wbc_step PRIVATE
+    WBC_STEP_BINARY="$<TARGET_FILE:wbc-step>")
+  add_dependencies(stride_test_tools_wbc_step wbc-step)
+  if(TARGET simulate)
+    target_compile_definitions(stride_test_tools_wbc_step PRIVATE
+      SIMULATE_BINARY="$<TARGET_FILE:simulate>")
+    add_dependencies(stride_test_tools_wbc_step simulate)
+  endif()
+endif()
