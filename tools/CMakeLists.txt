@@ -8,8 +8,8 @@ endif()
 # The lib/ modules each tool needs besides common and io: a subset build (STRIDE_MODULES) skips
 # the tools whose modules it lacks instead of failing to link them.
 set(tool_modules_frames robot report)
-set(tool_modules_simulate robot sim)
-set(tool_modules_map-fuse map)
+set(tool_modules_simulate robot sim report)
+set(tool_modules_map-fuse robot map)
 set(tool_modules_map-score map)
 set(tool_modules_footholds robot qp gait foothold)
 set(tool_modules_com-plan robot qp gait motion)

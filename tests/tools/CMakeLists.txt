@@ -1,15 +1,19 @@
 # Tool tests: the real binaries run on small fixture streams, and the shared tool skeleton run
-# in-process. Labelled sanitize so the sanitize preset runs them under ASan + UBSan.
-stride_add_gtest(NAME stride_test_tools_frames
-  SOURCES
-    frames_test.cpp
-    tool_skeleton_test.cpp
-    ${CMAKE_SOURCE_DIR}/tests/io/sample_frames.cpp
-  LIBS stride_tool
-  LABELS sanitize)
-target_compile_definitions(stride_test_tools_frames PRIVATE FRAMES_BINARY="$<TARGET_FILE:frames>")
-add_dependencies(stride_test_tools_frames frames)
-set_property(GLOBAL APPEND PROPERTY STRIDE_SANITIZE_TARGETS frames)
+# in-process. Labelled sanitize so the sanitize preset runs them under ASan + UBSan. Each block
+# needs its tools: a subset build (STRIDE_MODULES) may lack them.
+if(TARGET frames)
+  stride_add_gtest(NAME stride_test_tools_frames
+    SOURCES
+      frames_test.cpp
+      tool_skeleton_test.cpp
+      ${CMAKE_SOURCE_DIR}/tests/io/sample_frames.cpp
+    LIBS stride_tool
+    LABELS sanitize)
+  target_compile_definitions(stride_test_tools_frames PRIVATE
+    FRAMES_BINARY="$<TARGET_FILE:frames>")
+  add_dependencies(stride_test_tools_frames frames)
+  set_property(GLOBAL APPEND PROPERTY STRIDE_SANITIZE_TARGETS frames)
+endif()
 
 # map-fuse and map-score run as child processes on streams the tests make (tests/tools/map_*).
 # They need lib/map; not labelled sanitize (that preset builds the stream layer only).
@@ -23,18 +27,21 @@ if("map" IN_LIST STRIDE_MODULES AND TARGET map-fuse AND TARGET map-score)
 endif()
 
 # --robot with malformed and missing robot files, for every tool built in this tree that takes it.
-stride_add_gtest(NAME stride_test_tools_robot_flag SOURCES robot_flag_test.cpp)
-target_compile_definitions(stride_test_tools_robot_flag PRIVATE FRAMES_BINARY="$<TARGET_FILE:frames>")
-add_dependencies(stride_test_tools_robot_flag frames)
-foreach(tool simulate footholds com-plan wbc-step)
-  if(TARGET ${tool})
-    string(TOUPPER ${tool} macro)
-    string(REPLACE "-" "_" macro ${macro})
-    target_compile_definitions(stride_test_tools_robot_flag PRIVATE
-      ${macro}_BINARY="$<TARGET_FILE:${tool}>")
-    add_dependencies(stride_test_tools_robot_flag ${tool})
-  endif()
-endforeach()
+if(TARGET frames)
+  stride_add_gtest(NAME stride_test_tools_robot_flag SOURCES robot_flag_test.cpp)
+  target_compile_definitions(stride_test_tools_robot_flag PRIVATE
+    FRAMES_BINARY="$<TARGET_FILE:frames>")
+  add_dependencies(stride_test_tools_robot_flag frames)
+  foreach(tool simulate footholds com-plan wbc-step)
+    if(TARGET ${tool})
+      string(TOUPPER ${tool} macro)
+      string(REPLACE "-" "_" macro ${macro})
+      target_compile_definitions(stride_test_tools_robot_flag PRIVATE
+        ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+      add_dependencies(stride_test_tools_robot_flag ${tool})
+    endif()
+  endforeach()
+endif()
 
 # footholds runs as a child process on streams the test builds (tests/tools/footholds_test.cpp)
 # and, when simulate is built, on a simulate --hold recording.

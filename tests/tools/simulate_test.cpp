@@ -4,7 +4,8 @@
 // RobotState seq k, a JointCommand seq k per tick) and the record holds every frame once; a
 // controller that answers the wrong seq, closes, stalls or sends a short array stops the run
 // with exit 65 and a message saying so; a limp robot falls (exit 1); bad scenarios and flags
-// exit 64 or 66 naming the key or file.
+// exit 64 or 66 naming the key or file. After RobotModel comes the Info Event "scenario" with the
+// scenario's name, seed, duration, goal and fall limits.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -79,6 +80,13 @@ TEST_F(Simulate, HoldCompletesAndSameSeedGivesSameBytes) {
   const std::vector<io::Frame> frames = framesOf(a.out);
   ASSERT_FALSE(frames.empty());
   EXPECT_EQ(frames.front().type(), fb::Payload::RobotModel);
+  // Then the scenario Event a record is evaluated by (lib/report/scenario_info.hpp).
+  ASSERT_GE(frames.size(), 2u);
+  const fb::Event* info = frames[1].payload<fb::Event>();
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->code()->str(), "scenario");
+  EXPECT_EQ(info->text()->str(),
+            "name=scenario seed=4 duration=0.3 fall_min_height=0.15 fall_max_tilt=1");
   int states = 0, clouds = 0;
   for (const io::Frame& f : frames) {
     states += f.type() == fb::Payload::RobotState;

@@ -257,6 +257,7 @@ void run(tool::Tool& t, const Options& o) {
   double physics_time = 0.0;  // wall seconds of the last advance, for --timing
   std::vector<sim::SimEvent> pending;
   sent(robotModelFrame(builder, sim));
+  sent(scenarioEventFrame(builder, sim));
   io::Frame frame;
   while (true) {
     for (const sim::SimEvent& e : pending) sent(eventFrame(builder, sim, e));

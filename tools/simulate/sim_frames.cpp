@@ -1,5 +1,8 @@
 #include "sim_frames.hpp"
 
+#include <filesystem>
+
+#include "stride/report/scenario_info.hpp"
 #include "stride/robot/robot_model.hpp"
 
 namespace stride::simulate {
@@ -89,6 +92,24 @@ io::Frame eventFrame(io::FrameBuilder& b, const sim::Simulation& sim, const sim:
   const auto code = f.CreateString(e.code);
   const auto text = f.CreateString(e.text);
   return b.finish(fb::CreateEvent(f, level, code, text), header(sim));
+}
+
+io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim) {
+  const sim::Scenario& s = sim.scenario();
+  report::ScenarioInfo info;
+  info.name = std::filesystem::path(s.name).stem().string();
+  info.seed = s.seed;
+  info.duration = s.duration;
+  if (s.goal.enabled) {
+    info.goal = report::GoalRegion{s.goal.region.x_min, s.goal.region.x_max, s.goal.region.y_min,
+                                   s.goal.region.y_max};
+  }
+  info.fall_min_height = s.fall.min_height;
+  info.fall_max_tilt = s.fall.max_tilt;
+  auto& f = b.fbb();
+  const auto code = f.CreateString(report::kScenarioEventCode);
+  const auto text = f.CreateString(report::formatScenarioEvent(info));
+  return b.finish(fb::CreateEvent(f, fb::EventLevel::Info, code, text), header(sim));
 }
 
 }  // namespace stride::simulate

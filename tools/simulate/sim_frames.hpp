@@ -20,5 +20,8 @@ io::Frame pointCloudFrame(io::FrameBuilder& b, const sim::Simulation& sim,
 io::Frame velocityCommandFrame(io::FrameBuilder& b, const sim::Simulation& sim,
                                const sim::VelocityCommandEntry& command);
 io::Frame eventFrame(io::FrameBuilder& b, const sim::Simulation& sim, const sim::SimEvent& e);
+// The Info Event "scenario" of tick 0 (lib/report/scenario_info.hpp): name, seed, duration,
+// goal and fall limits, so a record can be evaluated without its scenario file.
+io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim);
 
 }  // namespace stride::simulate
