@@ -43,6 +43,13 @@ void checkParams(const FootholdParams& p, int legs) {
 
 }  // namespace
 
+Vector3 commandedDisplacement(const Vector3& v_w, double omega, double t) {
+  // The integral of Rz(omega s) v over [0, t]: a straight line without a yaw rate.
+  if (std::abs(omega * t) < 1e-9) return t * Vector3(v_w.x(), v_w.y(), 0.0);
+  const double s = std::sin(omega * t), c = std::cos(omega * t);
+  return Vector3(s * v_w.x() - (1.0 - c) * v_w.y(), (1.0 - c) * v_w.x() + s * v_w.y(), 0.0) / omega;
+}
+
 std::vector<Position> octagonReachPolygon(double inner_radius) {
   if (!(inner_radius > 0.0)) throw std::invalid_argument("octagonReachPolygon: radius must be > 0");
   constexpr int kSides = 8;
@@ -131,7 +138,6 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   const Eigen::Vector2d v_p_desired = plane_.directionToPlane(v_w_desired);
   const Eigen::Vector2d v_p = plane_.directionToPlane(input.v_w_base);
   const double omega_desired = input.command.z();
-  const Position base_p = plane_.toPlane(input.p_w_base);
   // x, y of W as an affine function of P coordinates: xy_w = O_xy + R2 xi.
   const Eigen::Matrix2d R2 = plane_.w_R_p().topLeftCorner<2, 2>();
   const Position origin_xy = plane_.origin().head<2>();
@@ -145,12 +151,21 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   for (int i = 0; i < legs_; ++i) {
     LegFoothold& leg = result_.legs[i];
     leg.touchdown_time = input.touchdown_time(i);
-    const Vector3 hip = input.p_w_hip.col(i);
+    // The hip and the base where the commanded twist takes them by the touch-down: the foothold
+    // is for then, and footholds of the hip now lag the command by the time to touch-down
+    // (v t_lead, a whole stride for a stance leg), which every later stage (support polygons,
+    // com-plan's path regularizer) would follow.
+    const double lead =
+        params_.predict_hip ? std::max(0.0, input.touchdown_time(i) - input.time) : 0.0;
+    const Vector3 base_shift = commandedDisplacement(v_w_desired, omega_desired, lead);
+    const Matrix3 turn = Eigen::AngleAxisd(omega_desired * lead, Vector3::UnitZ()).matrix();
+    const Vector3 hip =
+        input.p_w_base + base_shift + turn * (input.p_w_hip.col(i) - input.p_w_base);
     // Default foothold: the hip projected onto P along gravity, plus a constant offset.
     const Position hip_p = plane_.toPlane(plane_.projectVertically(hip.head<2>()));
     const Position r_def = hip_p + (params_.default_offset.empty() ? Position::Zero().eval()
                                                                    : params_.default_offset[i]);
-    const Position r_bee = r_def - base_p;
+    const Position r_bee = r_def - plane_.toPlane(input.p_w_base + base_shift);
     const double w_ff = params_.feedforward_scale * input.stance_duration(i);
     // Eq. 3.1
     const Position r_ff = feedForwardFoothold(r_def, r_bee, v_p_desired, omega_desired, w_ff);
@@ -181,7 +196,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
         auto reachable = [&](const Eigen::Vector2d& n, const Position& p_edge) {
           double best = -std::numeric_limits<double>::infinity();
           for (const Position& vertex : params_.reach_polygon) {
-            best = std::max(best, n.dot(origin_xy + R2 * (hip_p + vertex) - p_edge));
+            best = std::max(best, n.dot(origin_xy + R2 * (r_def + vertex) - p_edge));
           }
           return best >= params_.safety_margin;
         };
@@ -224,7 +239,9 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     corrected_p_.col(i) = r_corr;
     leg.corrected = lift(plane_.toWorld(r_corr), map);
     const Position r_prev = has_previous_ ? plane_.toPlane(previous_.col(i)) : r_corr;
-    qp_.setLeg(i, hip_p, r_corr, r_prev);
+    // The reach polygon around r_Def (the nominal stance under the hip): around the bare hip,
+    // the nominal stance offset alone used most of it, leaving little room for Eq. 3.1-3.2.
+    qp_.setLeg(i, r_def, r_corr, r_prev);
   }
 
   // Eq. 3.7

@@ -33,8 +33,11 @@
 namespace stride::foothold {
 
 struct FootholdParams {
-  double feedforward_scale = 0.5;   // w_FF = scale x stance duration (Eq. 3.1; "half the stance")
-  double feedback_gain = 1.0;       // w_FB (Eq. 3.2), dimensionless
+  double feedforward_scale = 0.5;  // w_FF = scale x stance duration (Eq. 3.1; "half the stance")
+  double feedback_gain = 1.0;      // w_FB (Eq. 3.2), dimensionless
+  // r_Def under the hip where the commanded motion takes it by the touch-down (true), or
+  // under the hip now (false, the footholds then lag the command by the time to touch-down).
+  bool predict_hip = true;
   double edge_weight = 0.10;        // w (m): largest pull-back (Eq. 3.4), step-over distance (3.6)
   double edge_sigma = 0.05;         // sigma (m) of the Gaussian (Eq. 3.4)
   double critical_distance = 0.20;  // d_crit (m): foot this close to the edge steps over (3.6)
@@ -43,18 +46,24 @@ struct FootholdParams {
   bool unknown_is_unsafe = false;   // NaN score cells count as unsafe
   bool use_terrain = true;          // false: the perception-less baseline (--no-terrain)
   FootholdQpWeights weights;        // W_Corr, W_Prev (Eq. 3.8-3.9)
-  // Reach polygon (P, m) around each projected hip, counter-clockwise; empty: an octagon with
-  // inner radius 0.2 m (octagonReachPolygon(0.2)).
+  // Reach polygon (P, m) around each default foothold r_Def (the projected hip plus the
+  // default offset), counter-clockwise; empty: an octagon with inner radius 0.2 m
+  // (octagonReachPolygon(0.2)).
   std::vector<Position> reach_polygon;
   // Per leg, offset (P, m) of the default foothold from the projected hip; empty: none.
   std::vector<Position> default_offset;
 };
+
+// Where a base moving at v_w (W, its z ignored) turning at omega (rad/s about z) gets in t
+// seconds: the integral of Rz(omega s) v_w over [0, t], z = 0.
+Vector3 commandedDisplacement(const Vector3& v_w, double omega, double t);
 
 // A regular octagon (counter-clockwise) whose edges are `inner_radius` from its centre.
 std::vector<Position> octagonReachPolygon(double inner_radius);
 
 // Per-tick inputs, all in W. The caller sizes them once (resize(legs)) and refills them.
 struct FootholdInput {
+  double time = 0.0;                                  // s, the tick (hip prediction, r_Def)
   Vector3 p_w_base = Vector3::Zero();                 // base position (m)
   Quaternion w_q_b = Quaternion::Identity();          // base orientation
   Vector3 v_w_base = Vector3::Zero();                 // measured base linear velocity (m/s)
@@ -72,7 +81,7 @@ struct FootholdInput {
 // One leg's result: formats/frame.fbs LegFoothold 1:1 (first seven fields), then extras.
 struct LegFoothold {
   double touchdown_time = 0.0;
-  Vector3 nominal = Vector3::Zero();  // r_Def: default foothold under the hip
+  Vector3 nominal = Vector3::Zero();  // r_Def: default foothold under the hip at touch-down
   Vector3 lip = Vector3::Zero();      // r_Des = r_FF + r_FB (Eq. 3.3)
   Vector3 edge = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());  // 3.3.1, NaN: none
   Vector3 corrected = Vector3::Zero();  // r_Corr (Eq. 3.4-3.6)

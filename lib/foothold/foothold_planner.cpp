@@ -50,6 +50,7 @@ void FootholdPlanner::tick(const PlannerInput& input, const TerrainMap* map) {
   const gait::ContactSchedule& schedule = scheduler_.update(now);
 
   FootholdInput& in = foothold_input_;
+  in.time = now;
   in.p_w_base = input.p_w_base;
   in.w_q_b = input.w_q_b;
   in.v_w_base = input.v_w_base;

@@ -88,7 +88,8 @@ TEST(FootholdGenerator, VelocityErrorMovesFootholdsByTheFeedbackTerm) {
 
 TEST(FootholdGenerator, ReachConstraintsHoldInEverySolution) {
   // Invariant over random states, commands (up to far outside the reach) and ticks in a row,
-  // checked with an independent point-in-polygon test around each projected hip.
+  // checked with an independent point-in-polygon test around each default foothold (here the
+  // projected hip: no default offset, touch-down at the tick).
   test::TestMap map(0.02, 150, 150, -1.5, -1.5);
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -121,6 +122,84 @@ TEST(FootholdGenerator, ReachConstraintsHoldInEverySolution) {
       }
     }
   }
+}
+
+TEST(FootholdGenerator, DefaultFootholdIsUnderTheHipWhereTheCommandTakesItByTouchDown) {
+  // A touch-down 0.4 s ahead: r_Def lies under the hip moved rigidly with the base at the
+  // commanded twist for 0.4 s, against a small-step Euler integration of the unicycle (an
+  // independent reference); r_FF - r_Def is still Eq. 3.1 with r_BEE from the moved base.
+  // Before the fix, r_Def was under the hip now (lagging the command by v t_lead).
+  const double lead = 0.4, stance = 0.4, w_ff = 0.5 * stance;
+  for (const double wz : {0.0, 0.8}) {
+    const double vx = 0.3, vy = 0.1, yaw = 0.5;
+    const Matrix3 R = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+    FootholdGenerator generator(4, defaultParams());
+    FootholdInput in = test::standingInput(0.2, -0.1, yaw, stance);
+    in.time = in.touchdown_time(0) - lead;
+    in.command << vx, vy, wz;
+    in.v_w_base = R * Vector3(vx, vy, 0.0);  // measured = desired: no feedback
+    // The base pose after `lead` seconds of the commanded twist (heading-frame velocity).
+    Vector3 p = in.p_w_base;
+    double psi = yaw;
+    const int steps = 100000;
+    for (int k = 0; k < steps; ++k) {
+      const double dt = lead / steps;
+      const double psi_mid = psi + 0.5 * wz * dt;
+      p += dt * Vector3(std::cos(psi_mid) * vx - std::sin(psi_mid) * vy,
+                        std::sin(psi_mid) * vx + std::cos(psi_mid) * vy, 0.0);
+      psi += wz * dt;
+    }
+    const Matrix3 R_td = Eigen::AngleAxisd(psi, Vector3::UnitZ()).toRotationMatrix();
+    const FootholdResult& result = generator.compute(in, nullptr);
+    const Matrix3X hips = test::hipOffsets();
+    for (int i = 0; i < 4; ++i) {
+      const LegFoothold& leg = result.legs[i];
+      const Vector3 hip_td = p + R_td * hips.col(i);
+      EXPECT_LT((leg.nominal - Vector3(hip_td.x(), hip_td.y(), 0.0)).norm(), 1e-9)
+          << "leg " << i << " wz " << wz << ": " << leg.nominal.transpose();
+      const Vector3 r_bee = R.transpose() * (leg.nominal - Vector3(p.x(), p.y(), 0.0));  // P
+      const Vector3 expected_p = w_ff * (Vector3(vx, vy, 0.0) + Vector3(0.0, 0.0, wz).cross(r_bee));
+      EXPECT_LT((leg.lip - leg.nominal - R * expected_p).norm(), 1e-9) << "leg " << i;
+      EXPECT_LT((leg.optimized - leg.lip).norm(), 1e-10) << "inside the reach polygon";
+    }
+  }
+  // predict_hip = false: under the hip now.
+  FootholdParams params;
+  params.predict_hip = false;
+  FootholdGenerator generator(4, params);
+  FootholdInput in = test::standingInput(0.0, 0.0, 0.0);
+  in.time = 0.6;
+  in.command << 0.3, 0.0, 0.0;
+  in.v_w_base << 0.3, 0.0, 0.0;
+  const FootholdResult& result = generator.compute(in, nullptr);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_LT((result.legs[i].nominal - Vector3(in.p_w_hip(0, i), in.p_w_hip(1, i), 0.0)).norm(),
+              kTight);
+  }
+}
+
+TEST(FootholdGenerator, ReachPolygonIsCentredOnTheDefaultFoothold) {
+  // A default offset of 0.15 m sideways plus a 0.1 m feed-forward step: 0.25 m from the hip,
+  // outside an octagon of inner radius 0.2 around the hip, 0.1 m from r_Def, inside one around
+  // it. The QP must leave the LIP foothold alone (it was clamped to the hip's octagon before).
+  FootholdParams params;
+  params.default_offset = {Position(0.0, 0.15), Position(0.0, -0.15), Position(0.0, 0.15),
+                           Position(0.0, -0.15)};
+  FootholdGenerator generator(4, params);
+  FootholdInput in = test::standingInput(0.0, 0.0, 0.0, 0.4);
+  in.command << 0.0, 0.5, 0.0;  // w_FF v = 0.2 s x 0.5 m/s = 0.1 m along +y
+  in.v_w_base << 0.0, 0.5, 0.0;
+  const FootholdResult& result = generator.compute(in, nullptr);
+  ASSERT_EQ(result.solve.status, qp::QpStatus::kOptimal);
+  for (int i = 0; i < 4; ++i) {
+    const LegFoothold& leg = result.legs[i];
+    EXPECT_NEAR(leg.lip.y() - leg.nominal.y(), 0.1, 1e-12);
+    EXPECT_LT((leg.optimized - leg.lip).norm(), 1e-10) << "leg " << i;
+    EXPECT_TRUE(test::insidePolygon(octagonReachPolygon(0.2), leg.nominal.head<2>(),
+                                    leg.optimized.head<2>()));
+  }
+  EXPECT_GT((result.legs[0].optimized - Vector3(in.p_w_hip(0, 0), in.p_w_hip(1, 0), 0.0)).norm(),
+            0.2);
 }
 
 class UnsafeStrip : public ::testing::Test {

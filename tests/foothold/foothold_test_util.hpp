@@ -71,7 +71,8 @@ inline Matrix3X hipOffsets() {
 }
 
 // The robot standing on flat ground at height 0 with its base at (x, y, 0.5) and yaw `yaw`:
-// feet under the hips plus `foot_shift` (W), all in stance, stance durations `stance` (s).
+// feet under the hips plus `foot_shift` (W), all in stance, stance durations `stance` (s),
+// touch-downs due at the tick (t = 1 s: no hip prediction, r_Def under the hip now).
 inline FootholdInput standingInput(double x, double y, double yaw, double stance = 0.4,
                                    const Vector3& foot_shift = Vector3::Zero()) {
   FootholdInput in;
@@ -85,6 +86,7 @@ inline FootholdInput standingInput(double x, double y, double yaw, double stance
     in.p_w_foot.col(i) = Vector3(in.p_w_hip(0, i), in.p_w_hip(1, i), 0.0) + foot_shift;
   }
   in.stance_duration.setConstant(stance);
+  in.time = 1.0;
   in.touchdown_time.setConstant(1.0);
   return in;
 }

@@ -14,6 +14,7 @@ void readConfig(const std::string& path, ToolConfig& config) {
   foothold::FootholdParams& p = config.planner.footholds;
   fh.read("feedforward_scale", p.feedforward_scale);
   fh.read("feedback_gain", p.feedback_gain);
+  fh.read("predict_hip", p.predict_hip);
   fh.read("edge_weight", p.edge_weight);
   fh.read("edge_sigma", p.edge_sigma);
   fh.read("critical_distance", p.critical_distance);

@@ -3,7 +3,8 @@
 // optional, every default as in lib/foothold and footholds(1):
 //
 //   horizon
-//   footholds: {feedforward_scale, feedback_gain, edge_weight, edge_sigma, critical_distance,
+//   footholds: {feedforward_scale, feedback_gain, predict_hip, edge_weight, edge_sigma,
+//   critical_distance,
 //               safety_margin, step_over_search, unknown_is_unsafe, reach_radius,
 //               default_stance: nominal | hip,
 //               weights: {corrected_x, corrected_y, previous_x, previous_y},
