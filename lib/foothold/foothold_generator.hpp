@@ -34,7 +34,11 @@ namespace stride::foothold {
 
 struct FootholdParams {
   double feedforward_scale = 0.5;  // w_FF = scale x stance duration (Eq. 3.1; "half the stance")
-  double feedback_gain = 1.0;      // w_FB (Eq. 3.2), dimensionless
+  // w_FB (Eq. 3.2), dimensionless. 0.25, not 1: in the closed loop com-plan's path regularizer
+  // follows the footholds, so a capture-point step towards a velocity error also pulls the
+  // planned CoM that way; at 1 the trot's lateral sway grew into a 0.2-0.4 m/s sideways drift
+  // (flat-trot vel_rms 0.35 m/s, a fall), at 0.25 it stays ~0.07 m/s.
+  double feedback_gain = 0.25;
   // r_Def under the hip where the commanded motion takes it by the touch-down (true), or
   // under the hip now (false, the footholds then lag the command by the time to touch-down).
   bool predict_hip = true;
