@@ -1,0 +1,45 @@
+# Runs one closed loop (simulate with a controller pipeline) and checks its frames report:
+#   cmake -DSIMULATE=... -DFRAMES=... -DSCENARIO=... -DCONTROLLER=... -DRECORD=...
+#         -DMIN_DISTANCE=m -DMAX_VEL_RMS=m/s -P run_loop.cmake
+# The assertions are on the record (no fall, hip-to-foot limits, distance, velocity tracking),
+# never on wall-clock time.
+foreach(v SIMULATE FRAMES SCENARIO CONTROLLER RECORD MIN_DISTANCE MAX_VEL_RMS)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_loop.cmake: -D${v}=... missing")
+  endif()
+endforeach()
+# simulate exits 1 when the robot falls or misses the goal; the report says which.
+execute_process(
+  COMMAND ${SIMULATE} --scenario ${SCENARIO} --controller ${CONTROLLER} --record ${RECORD}
+  OUTPUT_FILE /dev/null ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc)
+if(NOT sim_rc EQUAL 0 AND NOT sim_rc EQUAL 1)
+  message(FATAL_ERROR "simulate exited ${sim_rc}: ${sim_err}")
+endif()
+execute_process(COMMAND ${FRAMES} report --json ${RECORD}
+  OUTPUT_VARIABLE report ERROR_VARIABLE report_err RESULT_VARIABLE report_rc)
+if(NOT report_rc EQUAL 0)
+  message(FATAL_ERROR "frames report exited ${report_rc}: ${report_err}")
+endif()
+message(STATUS "report: ${report}")
+string(JSON fell GET "${report}" fell)
+string(JSON violations GET "${report}" hip_foot_violations)
+string(JSON distance GET "${report}" distance)
+string(JSON vel_rms GET "${report}" vel_rms)
+set(failures "")
+if(fell)
+  string(JSON why GET "${report}" fell_reason)
+  list(APPEND failures "the robot fell (${why})")
+endif()
+if(NOT violations EQUAL 0)
+  list(APPEND failures "${violations} hip-to-foot limit violations")
+endif()
+if(distance LESS MIN_DISTANCE)
+  list(APPEND failures "distance ${distance} m < ${MIN_DISTANCE} m")
+endif()
+if(vel_rms GREATER MAX_VEL_RMS)
+  list(APPEND failures "vel_rms ${vel_rms} m/s > ${MAX_VEL_RMS} m/s")
+endif()
+if(failures)
+  string(REPLACE ";" "; " failures "${failures}")
+  message(FATAL_ERROR "closed loop ${SCENARIO}: ${failures}")
+endif()
