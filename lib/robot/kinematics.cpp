@@ -151,6 +151,19 @@ Position3 getCenterOfMassWorld(const RobotModel& model, const KinematicsWorkspac
   return sum / model.totalMass();
 }
 
+Vector3 getCenterOfMassVelocityWorld(const RobotModel& model, const KinematicsWorkspace& kin) {
+  kin.require(KinematicsWorkspace::kPoses | KinematicsWorkspace::kVelocities,
+              "getCenterOfMassVelocityWorld");
+  // Each body's CoM point velocity, (v + ω × c) in body coordinates, rotated to W, mass-weighted.
+  Vector3 sum = Vector3::Zero();
+  for (int i = 0; i < model.numBodies(); ++i) {
+    const Body& body = model.body(i);
+    const Vector6& v = kin.v[i];
+    sum += body.mass * (kin.w_R_b[i] * (v.tail<3>() + v.head<3>().cross(body.com)));
+  }
+  return sum / model.totalMass();
+}
+
 Vector3 getFootVelocityWorld(const RobotModel& model, const KinematicsWorkspace& kin, int leg) {
   kin.require(KinematicsWorkspace::kPoses | KinematicsWorkspace::kVelocities,
               "getFootVelocityWorld");

@@ -62,6 +62,9 @@ Position3 getFootPositionWorld(const RobotModel& model, const KinematicsWorkspac
 Position3 getFootPositionBase(const RobotModel& model, const KinematicsWorkspace& kin, int leg);
 Position3 getHipPositionWorld(const RobotModel& model, const KinematicsWorkspace& kin, int leg);
 Position3 getCenterOfMassWorld(const RobotModel& model, const KinematicsWorkspace& kin);
+// After updateBodyVelocities: the CoM velocity in W, every body's share included (the legs'
+// motion relative to the base too, which v_base + ω × r leaves out).
+Vector3 getCenterOfMassVelocityWorld(const RobotModel& model, const KinematicsWorkspace& kin);
 // After updateBodyVelocities.
 Vector3 getFootVelocityWorld(const RobotModel& model, const KinematicsWorkspace& kin, int leg);
 // After computeFootJacobians.

@@ -159,6 +159,41 @@ TEST(Kinematics, JdotUMatchesFiniteDifferencesOfJu) {
   }
 }
 
+TEST(Kinematics, CenterOfMassVelocityMatchesFiniteDifferences) {
+  // d/dt CoM(q ⊕ t u) by central differences: the joints' share included (the rigid-base
+  // v + ω × r, which com-plan used before, misses it and fails this).
+  for (const auto& robot : exampleRobots()) {
+    SCOPED_TRACE(robot.name);
+    const RobotModel model =
+        loadRobotModel(robot.description.urdf_text, robot.description.config_text);
+    KinematicsWorkspace kin(model), fd(model);
+    std::mt19937 rng(5);
+    VectorX q_plus(model.nq()), q_minus(model.nq());
+    double worst = 0.0, worst_rigid = 0.0;
+    for (int s = 0; s < kStates; ++s) {
+      const auto state = randomState(model, rng);
+      computeForwardKinematics(model, kin, state.q);
+      updateBodyVelocities(model, kin, state.u);
+      integrateConfiguration(model, state.q, state.u, kEps, q_plus);
+      integrateConfiguration(model, state.q, state.u, -kEps, q_minus);
+      computeForwardKinematics(model, fd, q_plus);
+      const Vector3 plus = getCenterOfMassWorld(model, fd);
+      computeForwardKinematics(model, fd, q_minus);
+      const Vector3 minus = getCenterOfMassWorld(model, fd);
+      const Vector3 expected = (plus - minus) / (2 * kEps);
+      worst = std::max(worst, (getCenterOfMassVelocityWorld(model, kin) - expected).norm() /
+                                  std::max(1.0, expected.norm()));
+      Vector3 w_v_b, w_omega_b;
+      baseVelocityToWorld(state.q, state.u, w_v_b, w_omega_b);
+      const Vector3 rigid =
+          w_v_b + w_omega_b.cross(getCenterOfMassWorld(model, kin) - getBasePosition(state.q));
+      worst_rigid = std::max(worst_rigid, (rigid - expected).norm());
+    }
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_GT(worst_rigid, 1e-3);  // the joints' share is not negligible
+  }
+}
+
 TEST(Kinematics, GettersRefuseStaleOrMissingPasses) {
   const auto robots = exampleRobots();
   const RobotModel model =

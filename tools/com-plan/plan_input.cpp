@@ -81,6 +81,7 @@ PlanInputBuilder::PlanInputBuilder(const robot::RobotModel& model)
       geometry_(robotGeometry(model)),
       kin_(model),
       q_(robot::nominalConfiguration(model)),
+      u_(VectorX::Zero(model.nv())),
       p_w_foot_(model.numLegs(), Vector3::Zero()),
       p_w_last_stance_(model.numLegs(), Vector3::Zero()) {}
 
@@ -99,6 +100,10 @@ void PlanInputBuilder::checkState(const io::Frame& f) const {
   if (size(s->joint_position()) != 0 && size(s->joint_position()) != joints) {
     malformed(f, "RobotState has " + std::to_string(size(s->joint_position())) +
                      " joint positions, the robot " + std::to_string(joints) + " joints");
+  }
+  if (size(s->joint_velocity()) != 0 && size(s->joint_velocity()) != joints) {
+    malformed(f, "RobotState has " + std::to_string(size(s->joint_velocity())) +
+                     " joint velocities, the robot " + std::to_string(joints) + " joints");
   }
   if (size(s->feet()) != 0 && size(s->feet()) != legs) {
     malformed(f, "RobotState has " + std::to_string(size(s->feet())) + " feet, the robot " +
@@ -188,18 +193,26 @@ void PlanInputBuilder::measure(const fb::RobotState& s) {
     p_w_foot_[l] = p != nullptr ? vec(*p) : robot::getFootPositionWorld(model_, kin_, l);
   }
 
-  // zeta: CoM position and base Euler angles; zeta-dot: the CoM velocity of the base moving
-  // rigidly (v + omega x r; the joints' contribution is left out: lib/robot has no CoM
-  // Jacobian) and the Euler rates of omega_W = E_W(psi, theta) Phi-dot.
+  // zeta: CoM position and base Euler angles; zeta-dot: the CoM velocity, the joints' share
+  // included (the rigid-base v + omega x r left it out: stance legs lag the base, so it read
+  // up to 0.4 m/s above the CoM plan it tracked, and Eq. 4.11 fed that back into every plan),
+  // and the Euler rates of omega_W = E_W(psi, theta) Phi-dot.
   const Vector3 euler = eulerZyx(w_R_b);
   Vector3 v = Vector3::Zero(), omega = Vector3::Zero();
   if (const fb::Twist* t = s.base_twist()) {
     v = vec(t->linear());
     omega = vec(t->angular());
   }
+  robot::baseVelocityFromWorld(q_, v, omega, u_);
+  if (s.joint_velocity() != nullptr && s.joint_velocity()->size() > 0) {
+    for (int j = 0; j < model_.numJoints(); ++j) u_(kDofBase + j) = s.joint_velocity()->Get(j);
+  } else {
+    u_.tail(model_.numJoints()).setZero();
+  }
+  robot::updateBodyVelocities(model_, kin_, u_);
   zeta_.head<3>() = p_w_com;
   zeta_.tail<3>() = euler;
-  zeta_dot_.head<3>() = v + omega.cross(p_w_com - p_w_base);
+  zeta_dot_.head<3>() = robot::getCenterOfMassVelocityWorld(model_, kin_);
   const Matrix3 E_W = motion::eulerRateToWorldRate(euler(0), euler(1));
   zeta_dot_.tail<3>() = E_W.fullPivLu().solve(omega);
   if (!zeta_dot_.allFinite()) zeta_dot_.tail<3>().setZero();  // pitch at +-90 deg

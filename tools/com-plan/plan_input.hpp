@@ -53,6 +53,7 @@ class PlanInputBuilder {
   RobotGeometry geometry_;
   robot::KinematicsWorkspace kin_;
   VectorX q_;
+  VectorX u_;                          // measured generalized velocity (lib/robot convention)
   Vector3 b_p_com_ = Vector3::Zero();  // CoM in B at the measured joint positions
   std::vector<Vector3> p_w_foot_;      // measured foot positions, W
   std::vector<Vector3> p_w_last_stance_;
