@@ -2,8 +2,9 @@
 // 15 cm step seen by a down-looking sensor with the wire's noise model; the fused map is checked
 // against the analytic heights (errors within twice the reported σ), the map rate against the
 // stamps, pass-through against the input bytes, the PCD path against the heights of a PCD file
-// written here by hand from the format's specification, and malformed input against the
-// one-line, exit-65 contract.
+// written here by hand from the format's specification, malformed input against the
+// one-line, exit-65 contract, and the robot self-filter against points placed (with lib/robot's
+// kinematics) inside a leg's collision shape at a known state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,10 @@
 #include "map_streams.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/io/frame_builder.hpp"
+#include "stride/robot/configuration.hpp"
+#include "stride/robot/kinematics.hpp"
+#include "stride/robot/robot_files.hpp"
+#include "stride/robot/urdf_loader.hpp"
 
 namespace stride {
 namespace {
@@ -115,6 +120,136 @@ TEST(MapFuse, ConvergesOnAStepWithinTwiceTheReportedSigma) {
           << h[i] << " at x = " << c.x();
     }
   }
+}
+
+// The ANYmal-class robot standing at its nominal stance with its feet 10 cm above a floor at
+// z = 0, seen from straight above its LF shank; the cloud is the floor on a 1 cm grid followed
+// by points inside the LF shank's box.
+struct ShankScene {
+  std::string urdf_path, config_path;
+  robot::RobotDescription description;
+  Isometry3 w_T_b = Isometry3::Identity();
+  std::vector<double> q_j;
+  Eigen::Matrix3Xf p_s;
+  Isometry3 w_T_s;
+  std::vector<Vector3> shank_points_w;
+};
+
+ShankScene shankScene() {
+  ShankScene sc;
+  const std::string dir = std::string(STRIDE_SOURCE_DIR) + "/examples/robots/";
+  sc.urdf_path = dir + "anymal_class.urdf";
+  sc.config_path = dir + "anymal_class.yaml";
+  sc.description = robot::readRobotDescription(sc.urdf_path, sc.config_path);
+  const robot::RobotModel model =
+      robot::loadRobotModel(sc.description.urdf_text, sc.description.config_text);
+  robot::KinematicsWorkspace kin(model);
+  VectorX q = robot::nominalConfiguration(model);
+  robot::computeForwardKinematics(model, kin, q);
+  double lowest = 1e9;
+  for (int l = 0; l < model.numLegs(); ++l) {
+    lowest =
+        std::min(lowest, robot::getFootPositionWorld(model, kin, l).z() - model.leg(l).foot_radius);
+  }
+  // nominalConfiguration puts the lowest foot on z = 0; lift the base by 10 cm more.
+  sc.w_T_b.translation() = q.head<3>() + Vector3(0.0, 0.0, 0.10 - lowest);
+  robot::setBasePose(sc.w_T_b.translation(), Quaternion::Identity(), q);
+  robot::computeForwardKinematics(model, kin, q);
+  for (int j = 0; j < model.numJoints(); ++j) sc.q_j.push_back(q(robot::kNqBase + j));
+  const robot::Leg& lf = model.leg(0);
+  const robot::CollisionShape& shank = model.collisionShapes(lf.foot_body)[0];
+  EXPECT_EQ(shank.type, robot::ShapeType::kBox);
+  const Isometry3 w_T_shank = robot::getBodyPose(kin, shank.body) * shank.b_T_shape;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.45, 0.45);
+  for (int k = 0; k < 400; ++k) {
+    const Vector3 p(u(rng) * shank.size.x(), u(rng) * shank.size.y(), u(rng) * shank.size.z());
+    sc.shank_points_w.push_back(w_T_shank * p);
+  }
+  const Vector3 c = w_T_shank.translation();
+  sc.w_T_s = test::downLookingSensor(Vector3(c.x(), c.y(), 1.5));
+  std::vector<Vector3> p_w;
+  for (double x = -0.3; x <= 0.3; x += 0.01) {
+    for (double y = -0.3; y <= 0.3; y += 0.01) p_w.push_back(Vector3(c.x() + x, c.y() + y, 0.0));
+  }
+  p_w.insert(p_w.end(), sc.shank_points_w.begin(), sc.shank_points_w.end());
+  sc.p_s.resize(3, static_cast<Eigen::Index>(p_w.size()));
+  const Isometry3 s_T_w = sc.w_T_s.inverse();
+  for (std::size_t k = 0; k < p_w.size(); ++k) sc.p_s.col(k) = (s_T_w * p_w[k]).cast<float>();
+  return sc;
+}
+
+// The highest elevation over the cells the shank points fall in.
+double highestUnderShank(const io::Frame& map, const ShankScene& sc) {
+  const GridGeometry g = test::geometryOf(map);
+  const auto h = test::layerOf(map, "elevation");
+  double highest = -1e9;
+  for (const Vector3& p : sc.shank_points_w) {
+    Index i;
+    if (!g.indexOf(p.head<2>(), i)) continue;
+    const float v = h[i.x() + std::size_t(g.nx) * i.y()];
+    if (!std::isnan(v)) highest = std::max(highest, double(v));
+  }
+
+  return highest;
+}
+
+TEST(MapFuse, SelfFilterKeepsTheLegOutOfTheMap) {
+  const ShankScene sc = shankScene();
+  const map::SensorNoiseModel noise;
+  auto stream = [&](const std::vector<double>& q_j, bool with_model) {
+    std::vector<io::Frame> frames;
+    if (with_model) {
+      frames.push_back(
+          test::robotModelFrame(0.0, 0, sc.description.urdf_text, sc.description.config_text));
+    }
+    frames.push_back(test::robotStateFrame(0.0, 0, sc.w_T_b, q_j));
+    frames.push_back(test::pointCloudFrame(0.1, 1, sc.p_s, sc.w_T_s, noise));
+    frames.push_back(test::robotStateFrame(0.1, 1, sc.w_T_b, q_j));
+    return test::binaryStream(frames);
+  };
+  auto highest = [&](const std::vector<std::string>& args, const std::string& input) {
+    const ProcessResult r = test::mapFuse(args, input);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const auto maps = mapsOf(test::decode(r.out), "map-fuse");
+    EXPECT_EQ(maps.size(), 1u);
+    return maps.empty() ? 1e9 : highestUnderShank(maps.back(), sc);
+  };
+  const std::vector<std::string> robot_flags = {"--robot",      sc.urdf_path, "--robot-config",
+                                                sc.config_path, "--rate",     "0"};
+  // The leg where the state puts it: its points are removed, the cells hold the floor.
+  EXPECT_NEAR(highest(robot_flags, stream(sc.q_j, false)), 0.0, 0.01);
+  // The same from the stream's RobotModel frame instead of --robot.
+  EXPECT_NEAR(highest({"--rate", "0"}, stream(sc.q_j, true)), 0.0, 0.01);
+  // Without the filter the leg is an obstacle: the highest point of each cell replaced the floor.
+  std::vector<std::string> off = robot_flags;
+  off.push_back("--no-self-filter");
+  EXPECT_GT(highest(off, stream(sc.q_j, false)), 0.15);
+  // A state with the LF leg swung forward: the points are no longer on the leg and stay.
+  std::vector<double> swung = sc.q_j;
+  swung[1] -= 0.8;  // LF_HFE
+  EXPECT_GT(highest(robot_flags, stream(swung, false)), 0.15);
+  // No robot at all (clouds and poses only): no self-filter, no error.
+  EXPECT_GT(highest({"--rate", "0"}, stream(sc.q_j, false)), 0.15);
+  // A padding of 0.5 m in the config removes the floor under the shank too: no cell left there.
+  test::ScratchDir dir;
+  writeFile(dir.file("pad.yaml"), "self_filter:\n  padding: 0.5\n");
+  std::vector<std::string> padded = robot_flags;
+  padded.insert(padded.end(), {"--config", dir.file("pad.yaml")});
+  EXPECT_EQ(highest(padded, stream(sc.q_j, false)), -1e9);
+}
+
+TEST(MapFuse, SelfFilterNeedsTheJointPositions) {
+  const ShankScene sc = shankScene();
+  std::vector<io::Frame> frames;
+  frames.push_back(test::robotStateFrame(0.0, 0, sc.w_T_b, {0.1, 0.2}));
+  const ProcessResult r = test::mapFuse({"--robot", sc.urdf_path, "--robot-config", sc.config_path},
+                                        test::binaryStream(frames));
+  expectMalformed(r, "RobotState has 2 joint positions, the robot 12 joints");
+  // --no-self-filter needs none.
+  EXPECT_EQ(test::mapFuse({"--robot", sc.urdf_path, "--no-self-filter"}, test::binaryStream(frames))
+                .status,
+            0);
 }
 
 TEST(MapFuse, WritesMapsAtTheSetRateChosenFromTheStamps) {

@@ -47,6 +47,25 @@ io::Frame robotStateFrame(double stamp, std::uint64_t seq, const Vector3& p_w_ba
   return b.finish(fb::CreateRobotState(b.fbb(), &pose, &twist), {stamp, seq, "simulate"});
 }
 
+io::Frame robotStateFrame(double stamp, std::uint64_t seq, const Isometry3& w_T_b,
+                          const std::vector<double>& q_j) {
+  io::FrameBuilder b;
+  const fb::Pose pose = io::toFb(w_T_b);
+  const fb::Twist twist(fb::Vec3(0, 0, 0), fb::Vec3(0, 0, 0));
+  const auto joints = b.fbb().CreateVector(q_j);
+  return b.finish(fb::CreateRobotState(b.fbb(), &pose, &twist, joints), {stamp, seq, "simulate"});
+}
+
+io::Frame robotModelFrame(double stamp, std::uint64_t seq, const std::string& urdf,
+                          const std::string& config) {
+  io::FrameBuilder b;
+  const auto name = b.fbb().CreateString("robot");
+  const auto urdf_text = b.fbb().CreateString(urdf);
+  const auto config_text = b.fbb().CreateString(config);
+  return b.finish(fb::CreateRobotModel(b.fbb(), name, urdf_text, config_text),
+                  {stamp, seq, "simulate"});
+}
+
 io::Frame pointCloudFrame(double stamp, std::uint64_t seq, const Eigen::Matrix3Xf& p_s,
                           const Isometry3& w_T_s, const map::SensorNoiseModel& noise) {
   io::FrameBuilder b;

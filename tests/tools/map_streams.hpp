@@ -37,6 +37,12 @@ Eigen::Matrix3Xf stepCloud(const StepWorld& world, const Isometry3& w_T_s, doubl
                            double spacing, const map::SensorNoiseModel& noise, std::mt19937& rng);
 
 io::Frame robotStateFrame(double stamp, std::uint64_t seq, const Vector3& p_w_base);
+// A RobotState with the base at w_T_b and joint positions q_j (RobotModel.joints order).
+io::Frame robotStateFrame(double stamp, std::uint64_t seq, const Isometry3& w_T_b,
+                          const std::vector<double>& q_j);
+// A RobotModel frame carrying URDF and config text (names left out: map-fuse reads the text).
+io::Frame robotModelFrame(double stamp, std::uint64_t seq, const std::string& urdf,
+                          const std::string& config);
 io::Frame pointCloudFrame(double stamp, std::uint64_t seq, const Eigen::Matrix3Xf& p_s,
                           const Isometry3& w_T_s, const map::SensorNoiseModel& noise);
 io::Frame velocityCommandFrame(double stamp, std::uint64_t seq, double v_x);

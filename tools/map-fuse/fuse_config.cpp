@@ -29,6 +29,10 @@ void readConfig(const std::string& path, FuseSettings& settings) {
   c.read("outlier_min_neighbors", cc.outlier_min_neighbors);
   c.finish();
 
+  tool::YamlSection r = root.section("self_filter");
+  r.read("padding", settings.self_filter.padding);
+  r.finish();
+
   root.finish();
 }
 

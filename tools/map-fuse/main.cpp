@@ -1,7 +1,8 @@
 // map-fuse: depth clouds become a robot-centric elevation map (thesis ch. 2). Reads PointCloud
-// (points in the sensor frame, sensor pose in W) and RobotState (the base moves the map), fuses
-// each cloud at the end of its tick and writes ElevationMap frames at a set rate, chosen from
-// the stamps; every frame read is passed on. `--pcd FILE` maps a PCD file instead.
+// (points in the sensor frame, sensor pose in W), RobotState (the base moves the map; with the
+// RobotModel, the joints place the robot's collision shapes for the self-filter), fuses each
+// cloud at the end of its tick and writes ElevationMap frames at a set rate, chosen from the
+// stamps; every frame read is passed on. `--pcd FILE` maps a PCD file instead.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "common/robot_source.hpp"
 #include "common/tool.hpp"
 #include "map-fuse/fuse_config.hpp"
 #include "map-fuse/map_fuser.hpp"
@@ -27,6 +29,7 @@ struct Flags {
   std::string pcd;
   std::vector<double> sensor_pose;  // x, y, z, qw, qx, qy, qz
   std::vector<double> noise;        // a, b, c, k
+  bool no_self_filter = false;
 };
 
 // Frames built here rather than by the Emitter (which stamps with the current RobotState): the
@@ -118,11 +121,17 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false)
       ->type_name("A,B,C,K");
 
+  o.flag("--no-self-filter", flags.no_self_filter,
+         "Fuse the robot's own legs too: no robot self-filter (map-fuse(1), SELF-FILTER)");
+  tool::RobotSource robot(t);
+
   std::unique_ptr<mapfuse::MapFuser> fuser;
   std::unique_ptr<OwnFrames> own;
   map::PcdCloud pcd;
   t.onStart([&] {
     if (!flags.config.empty()) mapfuse::readConfig(flags.config, s);
+    s.self_filter_on = !flags.no_self_filter;
+    robot.loadFromFlags();
     try {
       fuser = std::make_unique<mapfuse::MapFuser>(s);
     } catch (const std::invalid_argument& e) {
@@ -172,6 +181,11 @@ int main(int argc, char** argv) {
     if (f.type() == fb::Payload::PointCloud) fuser->addCloud(f);
   });
   t.onTick([&](const tool::Tick& tick, tool::Emitter& out) {
+    // The robot, when the stream (or --robot) has one, and its state for the self-filter.
+    if (const robot::RobotModel* model = robot.get(tick)) {
+      if (robot.changed()) fuser->setRobot(*model);
+      fuser->addState(tick.state());
+    }
     const fb::Pose* base = tick.robotState().base_pose();
     if (fuser->tick(base != nullptr ? &base->position() : nullptr, tick.stamp())) {
       out.emit(fuser->build(out.fbb(), tick.stamp()));

@@ -51,6 +51,10 @@ void validate(const FuseSettings& s) {
                                 std::to_string(kMaxCells) +
                                 " (check --length-x, --length-y, --resolution)");
   }
+  if (!(s.self_filter.padding >= 0.0) || !std::isfinite(s.self_filter.padding)) {
+    throw std::invalid_argument("self_filter.padding must be >= 0 m (got " +
+                                number(s.self_filter.padding) + ")");
+  }
   if (!(s.rate >= 0.0) || !std::isfinite(s.rate)) {
     throw std::invalid_argument("--rate must be >= 0 (got " + number(s.rate) + ")");
   }
@@ -60,7 +64,16 @@ MapFuser::MapFuser(const FuseSettings& settings)
     : settings_((validate(settings), settings)),
       map_(settings.map),
       fusion_(settings.fusion),
-      filter_(settings.filter) {}
+      filter_(settings.filter),
+      self_(settings.self_filter) {}
+
+void MapFuser::setRobot(const robot::RobotModel& model) {
+  if (settings_.self_filter_on) self_.setModel(model);
+}
+
+void MapFuser::addState(const io::Frame& state) {
+  if (settings_.self_filter_on) self_.addState(state);
+}
 
 void MapFuser::addCloud(const io::Frame& frame) {
   const fb::PointCloud* cloud = frame.payload<fb::PointCloud>();
@@ -107,7 +120,10 @@ void MapFuser::fusePending() {
     for (int i = 0; i < 36; ++i) pose_covariance(i / 6, i % 6) = cloud.pose_covariance()->Get(i);
     covariance = &pose_covariance;
   }
-  const Eigen::Matrix3Xf& kept = filter_.filter(p_s, w_T_s);
+  // The robot's own body first: its points would otherwise count as neighbours in the outlier
+  // filter.
+  const auto off_robot = self_.filter(p_s, w_T_s, pending_.stamp());
+  const Eigen::Matrix3Xf& kept = filter_.filter(off_robot, w_T_s);
   last_stats_ = fusion_.fuse(map_, kept, w_T_s, noise, covariance, pending_.stamp());
   last_cloud_stamp_ = pending_.stamp();
   last_cloud_seq_ = pending_.seq();
