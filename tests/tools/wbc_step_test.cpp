@@ -238,6 +238,35 @@ TEST(WbcStep, AConstantPlanAtTheCenterOfMassAndThePlaneNormalStandTheSame) {
   }
 }
 
+TEST(WbcStep, AnInfeasiblePriorityOneIsAnEventAndAFiniteCommandWithinTheLimits) {
+  // A minimum normal force of 2000 N per foot cannot be met by a 30 kg robot standing still:
+  // priority 1 is relaxed (lib/wbc). The tool says so once in an Event (warning "relaxed")
+  // before the first state and keeps writing finite commands within the 40 N m torque limits.
+  ScratchDir dir;
+  const std::string config = dir.file("strict.yaml");
+  std::ofstream(config) << "friction: {min_normal_force: 2000}\n";
+  const std::vector<io::Frame> in = standingStream(3);
+  const ProcessResult r = wbcStep({"--config", config}, binaryStream(in));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto out = test::decode(r.out);
+  const auto commands = expectCommandsBeforeStates(in, out);
+  ASSERT_EQ(commands.size(), 3u);
+  int events = 0;
+  for (const io::Frame& f : out) {
+    if (f.type() != fb::Payload::Event) continue;
+    ++events;
+    EXPECT_EQ(f.payload<fb::Event>()->code()->str(), "relaxed");
+    EXPECT_EQ(f.payload<fb::Event>()->level(), fb::EventLevel::Warning);
+    EXPECT_EQ(f.seq(), 0u);
+  }
+  EXPECT_EQ(events, 1);
+  for (const io::Frame& f : commands) {
+    const VectorX tau = vecOf(f.payload<fb::JointCommand>()->torque());
+    EXPECT_TRUE(tau.allFinite());
+    EXPECT_LE(tau.cwiseAbs().maxCoeff(), 40.0 + 1e-9);
+  }
+}
+
 TEST(WbcStep, BadInputAndBadFlagsExitWithOneLine) {
   const int nj = exampleRobot().model.numJoints();
   static const std::regex form("^wbc-step: frame [0-9]+ at byte [0-9]+: .+$");
