@@ -188,7 +188,7 @@ Eigen::VectorBlock<const VectorX> HierarchicalOptimization::f(int level) const {
   return f_all_.segment(l.in_begin, l.in_end - l.in_begin);
 }
 
-void HierarchicalOptimization::buildInequalitiesAbove(const Level& level, double margin) {
+void HierarchicalOptimization::buildInequalitiesAbove(const Level& level) {
   // Rows of every higher priority, in the reduced variables: D_q Z z ≤ f_q + v*_q − D_q x.
   const int mh = level.in_begin;
   if (mh == 0) return;
@@ -202,13 +202,11 @@ void HierarchicalOptimization::buildInequalitiesAbove(const Level& level, double
   d_.head(mh) = f_all_.head(mh) + v_all_.head(mh);
   d_.head(mh).noalias() -= D * x_.head(n_);
   // x satisfies these rows (v* was computed from it), so a negative entry is rounding: clamp it,
-  // so that z = 0 stays feasible. The feasible set left to a lower priority can be a single
-  // degenerate vertex (three rows through one point of a 2-D null space), where rounding of
-  // 1e-15 makes the dual active-set method report "infeasible"; the retry's margin
-  // m·(1 + |f + v*|) gives it an interior.
-  for (int j = 0; j < mh; ++j) {
-    d_(j) = std::max(d_(j), 0.0) + margin * (1.0 + std::abs(f_all_(j) + v_all_(j)));
-  }
+  // so that z = 0 stays feasible. The feasible set left to a lower priority can be the single
+  // point z = 0 (rows through it whose normals span the null space, with zero right-hand
+  // sides); lib/qp solves that exactly (its rounding term for x = 0, tests/wbc
+  // SinglePointLeftByAboveNeedsNoRetry), so no margin is added here.
+  for (int j = 0; j < mh; ++j) d_(j) = std::max(d_(j), 0.0);
 }
 
 qp::QpStatus HierarchicalOptimization::solveHard(const Level& level, LevelReport& report) {
@@ -221,7 +219,7 @@ qp::QpStatus HierarchicalOptimization::solveHard(const Level& level, LevelReport
   const int mi = level.in_end - level.in_begin;
   const int nz = nz_;
   const int m = mh + mi;
-  buildInequalitiesAbove(level, 0.0);
+  buildInequalitiesAbove(level);
   const auto Z = Z_.topLeftCorner(n_, nz);
   const auto Dp = D_all_.block(level.in_begin, 0, mi, n_);
   if (z_identity_) {
@@ -422,7 +420,7 @@ qp::QpStatus HierarchicalOptimization::solveSoft(const Level& level, LevelReport
   const int mi = level.in_end - level.in_begin;
   const int nz = nz_;
   const int nq = nz + mi;
-  buildInequalitiesAbove(level, 0.0);
+  buildInequalitiesAbove(level);
   const auto Z = Z_.topLeftCorner(n_, nz);
   const auto Dp = D_all_.block(level.in_begin, 0, mi, n_);
   const auto B = B_.topLeftCorner(me, nz);
@@ -477,14 +475,6 @@ qp::QpStatus HierarchicalOptimization::solveSoft(const Level& level, LevelReport
   const qp::QpStatus factor_status = factor_.compute(H);
   if (factor_status != qp::QpStatus::kOptimal) return factor_status;
   qp::QpStatus status = qp_.solve(factor_, g_.head(nq), A_eq, r_.head(meq), C, d_.head(mc));
-  if (status == qp::QpStatus::kInfeasible && mh > 0 && settings_.inequality_margin > 0.0) {
-    // With its own rows slacked, this QP is feasible (z = 0, v = max(D_p x − f_p, 0), unless
-    // hard equalities conflict with the rows above): the verdict is rounding at a degenerate
-    // vertex. Retry with the margin.
-    ++report.retries;
-    buildInequalitiesAbove(level, settings_.inequality_margin);
-    status = qp_.solve(factor_, g_.head(nq), A_eq, r_.head(meq), C, d_.head(mc));
-  }
   if (status != qp::QpStatus::kOptimal) return status;
   sol_.head(nq) = qp_.x();
   if (settings_.polish_rounds > 0 && (mc > 0 || meq > 0)) {

@@ -80,12 +80,6 @@ struct HoSettings {
   // for up to polish_rounds attempts (in ~2% of random degenerate stacks it gives up, leaving
   // the O(ρ) bias, ≤ 3e-8 relative where seen). 0 disables it.
   int polish_rounds = 3;
-  // A soft priority's QP is feasible by construction (z = 0 with slacks), so when lib/qp still
-  // reports it infeasible — rounding at a degenerate vertex, where the feasible set left by
-  // the priorities above is a single point — it is solved once more with the rows above kept
-  // as D_q x ≤ f_q + v*_q + margin·(1 + |f_q + v*_q|). Only then may a lower priority violate
-  // a higher inequality, by at most this much. 0 disables the retry.
-  double inequality_margin = 1e-11;
   // Compute the null space left after the last priority too (nullSpace(); costs a QR).
   bool last_null_space = false;
   qp::QpSettings qp;
@@ -102,7 +96,6 @@ struct LevelReport {
   int qp_equalities = 0;
   int qp_inequalities = 0;
   int qp_iterations = 0;
-  int retries = 0;            // soft QP re-solved with the inequality margin (see HoSettings)
   bool polished = false;      // the exact face optimum replaced the regularized solution
   int equality_rows = 0;      // rows of A_p
   int inequality_rows = 0;    // rows of D_p
@@ -167,7 +160,7 @@ class HierarchicalOptimization {
   // Solves priority p in the current null space; returns the QP status and fills z_.
   qp::QpStatus solveHard(const Level& level, LevelReport& report);
   qp::QpStatus solveSoft(const Level& level, LevelReport& report, bool hard_equalities);
-  void buildInequalitiesAbove(const Level& level, double margin);
+  void buildInequalitiesAbove(const Level& level);
   // Exact optimum on the face of the regularized solution's active rows (see HoSettings);
   // reads and updates sol_. Returns whether it was accepted.
   bool polish(int me, int nz, int mi, int mc, bool hard_equalities, double rho);

@@ -5,6 +5,7 @@
 // exact equalities, and the relaxation of an infeasible hard priority.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -256,6 +257,37 @@ TEST(HierarchicalOptimization, LowerPriorityCannotChangeAHigherOptimum) {
     moved += (x_after - x_before).norm() > 1e-3 ? 1 : 0;
   }
   EXPECT_GE(moved, 10);  // priority 3 did have freedom to use (else it is pinned by inequalities)
+}
+
+TEST(HierarchicalOptimization, SinglePointLeftByAboveNeedsNoRetry) {
+  // Priority 1's rows D x ≤ 0 have normals that positively span Rⁿ (random rows and minus their
+  // sum), so x = 0 is the only point it leaves; priority 2's QP in z then has the rows above as
+  // D z ≤ 0 and, with its regularized objective, the optimum z = 0 at a degenerate vertex. lib/qp
+  // used to call that QP infeasible from rounding (a retry with loosened rows hid it here); now
+  // every stack must solve, at x = 0 as the feasible set says.
+  std::mt19937 rng(51);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int n = 2; n <= 6; ++n) {
+    HierarchicalOptimization ho({n, 2, 2, n + 2});
+    for (int trial = 0; trial < 20; ++trial) {
+      MatrixX D(n + 1, n);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) D(i, j) = normal(rng);
+      D.row(n) = -D.topRows(n).colwise().sum();
+      MatrixX A(2, n);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < 2; ++i) A(i, j) = normal(rng);
+      ho.reset(n);
+      ho.addLevel(LevelMode::kSoft);
+      ho.addInequalities(D, VectorX::Zero(n + 1));
+      ho.addLevel(LevelMode::kSoft);
+      ho.addEqualities(A, 3.0 * VectorX::Ones(2));
+      ASSERT_EQ(ho.solve(), HoStatus::kOptimal)
+          << "n " << n << " trial " << trial << " level " << ho.failedLevel() << " "
+          << qp::toString(ho.report(std::max(ho.failedLevel(), 0)).qp_status);
+      EXPECT_LT(ho.x().norm(), 1e-9) << "n " << n << " trial " << trial;
+    }
+  }
 }
 
 TEST(HierarchicalOptimization, ReportsSizesAndNullSpaces) {

@@ -93,12 +93,10 @@ void readConfig(const std::string& path, wbc::WbcConfig& c, bool& mu_given) {
     YamlSection s = root.section("ho");
     s.read("regularization", c.ho.regularization);
     s.read("polish_rounds", c.ho.polish_rounds);
-    s.read("inequality_margin", c.ho.inequality_margin);
     s.read("rank_tolerance", c.ho.rank_tolerance);
     if (!(c.ho.regularization > 0.0) || !std::isfinite(c.ho.regularization))
       s.fail("regularization", "must be > 0");
     if (c.ho.polish_rounds < 0) s.fail("polish_rounds", "must be >= 0");
-    if (!finiteAtLeast(c.ho.inequality_margin, 0.0)) s.fail("inequality_margin", "must be >= 0");
     if (!(c.ho.rank_tolerance > 0.0 && c.ho.rank_tolerance < 1.0))
       s.fail("rank_tolerance", "must be in (0, 1)");
     s.finish();

@@ -12,7 +12,7 @@
 //   torque_limit_scale
 //   joint:         {kp, kd}
 //   safe:          {hold_previous_ticks, kp, kd}
-//   ho:            {regularization, polish_rounds, inequality_margin, rank_tolerance}
+//   ho:            {regularization, polish_rounds, rank_tolerance}
 #include <string>
 
 #include "stride/wbc/whole_body_controller.hpp"
