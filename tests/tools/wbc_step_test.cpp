@@ -3,7 +3,9 @@
 // preceded by a JointCommand of its seq and every input frame is passed on; standing still with
 // no plan (the held first pose) or a constant MotionPlan at the measured CoM, the torques equal
 // lib/robot's static stance torques (an independent minimum-norm computation), with either
-// pyramid normal; bad input exits 65 and bad flags or config 64 with one line; and
+// pyramid normal; map normals tilted beyond the friction angle change the torques while the
+// plane option ignores them; an infeasible priority 1 is one Event and finite, limited torques;
+// bad input exits 65 and bad flags or config 64 with one line; and
 // `simulate --controller wbc-step` alone keeps the robot standing for 10 s and brings it back
 // after a 10 N s lateral push (the record's RobotStates against the start pose).
 #include <gtest/gtest.h>
@@ -236,6 +238,46 @@ TEST(WbcStep, AConstantPlanAtTheCenterOfMassAndThePlaneNormalStandTheSame) {
         << r.err;
     EXPECT_NE(r.err.find("priority 1 12/44"), std::string::npos) << r.err;
   }
+}
+
+// An ElevationMap around the robot whose normal layers say the ground is tilted by `tilt` about
+// x (the robot itself stands level): layers in reverse name order, so a lookup must not assume
+// them sorted.
+io::Frame tiltedNormalMapFrame(double tilt) {
+  const int nx = 60, ny = 60;
+  const std::size_t cells = static_cast<std::size_t>(nx * ny);
+  const std::vector<float> n_x(cells, 0.0f), n_y(cells, static_cast<float>(-std::sin(tilt))),
+      n_z(cells, static_cast<float>(std::cos(tilt))), elevation(cells, 0.0f);
+  io::FrameBuilder b;
+  auto& f = b.fbb();
+  std::vector<flatbuffers::Offset<fb::MapLayer>> layers;
+  for (const auto& [name, data] : std::vector<std::pair<std::string, const std::vector<float>*>>{
+           {"normal_z", &n_z}, {"normal_y", &n_y}, {"normal_x", &n_x}, {"elevation", &elevation}}) {
+    const auto d = f.CreateVector(*data);
+    layers.push_back(fb::CreateMapLayer(f, f.CreateString(name), d));
+  }
+  const auto v = f.CreateVector(layers);
+  const fb::Vec2 origin(-0.6, -0.6);
+  return b.finish(fb::CreateElevationMap(f, 0.02, nx, ny, &origin, v), {0.0, 0, "map-score"});
+}
+
+TEST(WbcStep, TheMapsNormalsShapeThePyramidsAndThePlaneOptionIgnoresThem) {
+  // Normals tilted by 30° about x: with μ = 0.7 the inscribed pyramid's half-angle is 26°, so a
+  // vertical force lies outside every foot's pyramid and the static stance (vertical forces) is
+  // not a solution: --friction-normal map must change the torques. The plane through the feet
+  // is level, so --friction-normal plane gives the static torques as without a map.
+  std::vector<io::Frame> in = {robotModelFrame(), tiltedNormalMapFrame(30.0 * M_PI / 180.0)};
+  for (int k = 0; k < 2; ++k) in.push_back(stateFrame(k, exampleRobot().model.numJoints()));
+  const ProcessResult plane = wbcStep({"--friction-normal", "plane"}, binaryStream(in));
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  expectStaticTorques(expectCommandsBeforeStates(in, test::decode(plane.out)));
+  const ProcessResult map = wbcStep({}, binaryStream(in));
+  ASSERT_EQ(map.status, 0) << map.err;
+  const auto commands = expectCommandsBeforeStates(in, test::decode(map.out));
+  ASSERT_EQ(commands.size(), 2u);
+  const VectorX tau = vecOf(commands[0].payload<fb::JointCommand>()->torque());
+  EXPECT_TRUE(tau.allFinite());
+  EXPECT_GT((tau - exampleRobot().tau_static).cwiseAbs().maxCoeff(), 1.0) << tau.transpose();
 }
 
 TEST(WbcStep, AnInfeasiblePriorityOneIsAnEventAndAFiniteCommandWithinTheLimits) {

@@ -59,8 +59,14 @@ void horner(const double* c, int degree, double tau, double& v, double& d1, doub
   }
 }
 
+// A linear scan, not LookupByKey: that needs the layers sorted by name, which a producer may not
+// have done (there are a dozen layers at most).
 const fb::MapLayer* findLayer(const fb::ElevationMap& map, const char* name) {
-  return map.layers() == nullptr ? nullptr : map.layers()->LookupByKey(name);
+  if (map.layers() == nullptr) return nullptr;
+  for (const fb::MapLayer* layer : *map.layers()) {
+    if (layer->name() != nullptr && layer->name()->str() == name) return layer;
+  }
+  return nullptr;
 }
 
 }  // namespace
