@@ -250,6 +250,12 @@ TEST(MapFuse, SelfFilterNeedsTheJointPositions) {
   EXPECT_EQ(test::mapFuse({"--robot", sc.urdf_path, "--no-self-filter"}, test::binaryStream(frames))
                 .status,
             0);
+  // A RobotModel frame whose URDF is broken: malformed input for the self-filter, not read
+  // without it.
+  const std::vector<io::Frame> bad = {test::robotModelFrame(0.0, 0, "<robot name='x'>", ""),
+                                      test::robotStateFrame(0.0, 0, sc.w_T_b, sc.q_j)};
+  expectUsage(test::mapFuse({}, test::binaryStream(bad)), 65, "RobotModel frame");
+  EXPECT_EQ(test::mapFuse({"--no-self-filter"}, test::binaryStream(bad)).status, 0);
 }
 
 TEST(MapFuse, WritesMapsAtTheSetRateChosenFromTheStamps) {

@@ -181,8 +181,10 @@ int main(int argc, char** argv) {
     if (f.type() == fb::Payload::PointCloud) fuser->addCloud(f);
   });
   t.onTick([&](const tool::Tick& tick, tool::Emitter& out) {
-    // The robot, when the stream (or --robot) has one, and its state for the self-filter.
-    if (const robot::RobotModel* model = robot.get(tick)) {
+    // The robot, when the stream (or --robot) has one, and its state for the self-filter
+    // (with --no-self-filter the robot is not needed, not even read).
+    const robot::RobotModel* model = s.self_filter_on ? robot.get(tick) : nullptr;
+    if (model != nullptr) {
       if (robot.changed()) fuser->setRobot(*model);
       fuser->addState(tick.state());
     }
