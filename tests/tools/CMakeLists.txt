@@ -32,7 +32,7 @@ if(TARGET frames)
   target_compile_definitions(stride_test_tools_robot_flag PRIVATE
     FRAMES_BINARY="$<TARGET_FILE:frames>")
   add_dependencies(stride_test_tools_robot_flag frames)
-  foreach(tool simulate footholds com-plan wbc-step)
+  foreach(tool simulate map-fuse footholds com-plan wbc-step)
     if(TARGET ${tool})
       string(TOUPPER ${tool} macro)
       string(REPLACE "-" "_" macro ${macro})

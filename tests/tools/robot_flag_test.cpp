@@ -28,6 +28,9 @@ std::vector<ToolCase> toolCases() {
                    {SIMULATE_BINARY, "--scenario", examples + "scenarios/flat-trot.yaml", "--hold",
                     "--duration", "0.01"}});
 #endif
+#ifdef MAP_FUSE_BINARY
+  cases.push_back({"map-fuse", {MAP_FUSE_BINARY}});
+#endif
 #ifdef FOOTHOLDS_BINARY
   cases.push_back({"footholds", {FOOTHOLDS_BINARY}});
 #endif

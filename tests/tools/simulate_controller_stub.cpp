@@ -5,8 +5,10 @@
 //   --wrong-seq K   answer tick K with seq K + 1
 //   --close-at K    exit without answering tick K
 //   --stall-at K    stop answering at tick K (keeps reading)
+//   --kill-at K     die of SIGKILL at tick K (a stage killed mid-run)
 //   --short         send a torque array one joint short
 //   --limp          zero gains (the robot falls)
+#include <signal.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -19,13 +21,14 @@
 #include "stride/io/writer.hpp"
 
 int main(int argc, char** argv) {
-  long wrong_seq = -1, close_at = -1, stall_at = -1;
+  long wrong_seq = -1, close_at = -1, stall_at = -1, kill_at = -1;
   bool short_torque = false, limp = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--wrong-seq" && i + 1 < argc) wrong_seq = std::atol(argv[++i]);
     if (a == "--close-at" && i + 1 < argc) close_at = std::atol(argv[++i]);
     if (a == "--stall-at" && i + 1 < argc) stall_at = std::atol(argv[++i]);
+    if (a == "--kill-at" && i + 1 < argc) kill_at = std::atol(argv[++i]);
     if (a == "--short") short_torque = true;
     if (a == "--limp") limp = true;
   }
@@ -41,6 +44,10 @@ int main(int argc, char** argv) {
     if (const auto* state = frame.payload<fb::RobotState>()) {
       const long k = static_cast<long>(frame.seq());
       if (k == close_at) return 0;
+      if (k == kill_at) {
+        out.flush();
+        ::kill(::getpid(), SIGKILL);
+      }
       if (q_hold.empty())
         q_hold.assign(state->joint_position()->begin(), state->joint_position()->end());
       if (stall_at < 0 || k < stall_at) {

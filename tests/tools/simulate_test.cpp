@@ -157,6 +157,31 @@ TEST_F(Simulate, ControllerThatBreaksTheProtocolStopsTheRun) {
   }
 }
 
+// Killing one stage of a pipeline mid-run ends the loop with a message naming that stage, and
+// the record ends on a whole frame: every tick before the kill is in it, complete.
+TEST_F(Simulate, KilledStageIsNamedAndTheRecordEndsOnAWholeTick) {
+  const std::string s = scenario("duration: 0.5\nsensor: {enabled: false}\n");
+  const std::string record = file("run.strd");
+  const test::ProcessResult r =
+      test::runProcess({kSimulate, "--scenario", s, "--timeout", "5", "--record", record,
+                        "--controller", "cat | " + kStub + " --kill-at 20 | cat"});
+  EXPECT_EQ(r.status, 65) << r.err;
+  EXPECT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("output ended at tick 20, before its JointCommand: stage 2 "
+                       "(simulate_controller_stub) was killed by signal 9"),
+            std::string::npos)
+      << r.err;
+  // The reader throws on a truncated frame; the record decodes whole.
+  const std::vector<io::Frame> frames = framesOf(readFile(record));
+  std::uint64_t last_state = 0, last_command = 0;
+  for (const io::Frame& f : frames) {
+    if (f.type() == fb::Payload::RobotState) last_state = f.seq();
+    if (f.type() == fb::Payload::JointCommand) last_command = f.seq();
+  }
+  EXPECT_EQ(last_state, 20u);
+  EXPECT_EQ(last_command, 19u);
+}
+
 TEST_F(Simulate, LimpRobotFallsExit1) {
   const std::string s = scenario("duration: 3\nsensor: {enabled: false}\n");
   const test::ProcessResult r =

@@ -1,34 +1,64 @@
 #pragma once
-// The controller pipeline as a child process: `sh -c CMD` with its stdin and stdout connected
-// to simulate by pipes (its stderr is simulate's), in its own process group so that simulate
-// can stop the whole pipeline when the run ends early.
+// The controller pipeline as child processes. `CMD` is split at its top-level `|` (outside
+// quotes) and each stage runs as its own process (plain words directly, anything with shell
+// syntax as `sh -c STAGE`), wired stage to stage by pipes, the
+// first stage's stdin and the last one's stdout connected to simulate (their stderr is
+// simulate's), all in one process group so that simulate can stop the whole pipeline. Running
+// the stages itself, not as one `sh -c CMD`, is what lets simulate say which stage died when
+// the loop breaks (issue 9: "a message naming the stage").
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stride::simulate {
 
+// CMD's stages: split at each `|` outside single or double quotes that is not part of `||`,
+// trimmed; an empty stage is an error (std::invalid_argument).
+std::vector<std::string> pipelineStages(const std::string& command);
+
+// A stage's program can't be started (not found, not executable).
+struct ControllerStartError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Controller {
  public:
-  // Starts `sh -c command`; throws std::runtime_error if it can't.
+  // Starts the stages; throws ControllerStartError when a program can't be started,
+  // std::invalid_argument for an empty stage, std::runtime_error when pipes can't be made.
   explicit Controller(const std::string& command);
   ~Controller();  // stops the pipeline if it is still running
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 
-  int input() const { return to_child_; }     // write frames here (the child's stdin)
-  int output() const { return from_child_; }  // read frames here (the child's stdout)
-  // Closes the child's stdin: the pipeline sees the end of its input and finishes.
+  int input() const { return to_child_; }     // write frames here (the first stage's stdin)
+  int output() const { return from_child_; }  // read frames here (the last stage's stdout)
+  // Closes the first stage's stdin: the pipeline sees the end of its input and finishes.
   void closeInput();
-  // Waits for the shell to exit; its exit status (128 + signal when killed).
+  // Waits for every stage to exit; the last stage's exit status (128 + signal when killed),
+  // as a shell pipeline's.
   int wait();
   // SIGTERM to the pipeline's process group.
   void terminate();
+  // After the pipeline broke: waits up to `seconds` for the stages to exit and names the one
+  // that broke it (killed by a signal, else failed with a status other than 0 or 74 — 74 is a
+  // tool whose reader went away), e.g. "stage 4 (com-plan) was killed by signal 11
+  // (Segmentation fault)"; empty when no stage can be blamed.
+  std::string culprit(double seconds);
 
  private:
-  int pid_ = -1;
+  struct Stage {
+    std::string command;
+    int pid = -1;
+    bool exited = false;
+    int status = 0;  // exit status, 128 + signal
+    bool signalled = false;
+  };
+  void reap(Stage& s, bool block);
+
+  std::vector<Stage> stages_;
+  int pgid_ = -1;
   int to_child_ = -1;
   int from_child_ = -1;
-  bool waited_ = false;
-  int status_ = 0;
 };
 
 }  // namespace stride::simulate

@@ -37,6 +37,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::chrono::duration<double> kStartupTimeout{60.0};
+// How long a broken pipeline's stages get to exit before simulate names the one that broke it.
+constexpr double kBlameWait = 0.5;
 
 struct Options {
   std::string scenario;
@@ -195,6 +197,10 @@ void run(tool::Tool& t, const Options& o) {
     if (!o.controller.empty()) {
       try {
         controller = std::make_unique<Controller>(o.controller);
+      } catch (const std::invalid_argument& e) {
+        throw tool::UsageError(std::string("--controller: ") + e.what());
+      } catch (const ControllerStartError& e) {
+        throw tool::ToolError(tool::kExitNoInput, std::string("--controller: ") + e.what());
       } catch (const std::exception& e) {
         throw tool::ToolError(tool::kExitSoftware, std::string("--controller: ") + e.what());
       }
@@ -205,6 +211,15 @@ void run(tool::Tool& t, const Options& o) {
   if (input_fd >= 0) from_pipeline = std::make_unique<FrameSource>(input_fd, flags.max_frame_size);
 
   auto keep = [&](const io::Frame& f) { return !flags.isDropped(f.type()); };
+  // A broken pipeline is blamed on the stage that broke it (a crash, a failing tool), found by
+  // waiting up to kBlameWait for its stages to exit.
+  auto blame = [&](std::string message) {
+    if (controller) {
+      const std::string culprit = controller->culprit(kBlameWait);
+      if (!culprit.empty()) message += ": " + culprit;
+    }
+    return message;
+  };
   // A frame simulate made: to the pipeline (all of them, a controller needs every frame), and
   // to stdout and the record unless dropped.
   auto sent = [&](const io::Frame& f) {
@@ -214,8 +229,9 @@ void run(tool::Tool& t, const Options& o) {
           to_pipeline->write(f);
         } catch (const io::OutputError& e) {
           if (pipe_mode) throw;
-          throw tool::ToolError(tool::kExitDataError, "the controller closed its input at tick " +
-                                                          std::to_string(sim.tick()));
+          throw tool::ToolError(
+              tool::kExitDataError,
+              blame("the controller closed its input at tick " + std::to_string(sim.tick())));
         }
       }
     }
@@ -236,8 +252,9 @@ void run(tool::Tool& t, const Options& o) {
         to_pipeline->flush();
       } catch (const io::OutputError& e) {
         if (pipe_mode) throw;
-        throw tool::ToolError(tool::kExitDataError, "the controller closed its input at tick " +
-                                                        std::to_string(sim.tick()));
+        throw tool::ToolError(
+            tool::kExitDataError,
+            blame("the controller closed its input at tick " + std::to_string(sim.tick())));
       }
     }
     if (to_stdout) to_stdout->flush();
@@ -289,8 +306,8 @@ void run(tool::Tool& t, const Options& o) {
           throw protocolError("the controller sent no JointCommand for tick " + std::to_string(k) +
                               " within " + fixed(wait.count(), 1) + " s (--timeout)");
         if (status == FrameSource::Status::kEnd)
-          throw protocolError("the controller's output ended at tick " + std::to_string(k) +
-                              ", before its JointCommand");
+          throw protocolError(blame("the controller's output ended at tick " + std::to_string(k) +
+                                    ", before its JointCommand"));
         received(frame);
         const fb::JointCommand* cmd = frame.payload<fb::JointCommand>();
         if (cmd == nullptr) continue;
