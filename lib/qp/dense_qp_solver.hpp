@@ -26,7 +26,9 @@ struct QpSettings {
   // 10·(n + m_eq + m_in) + 10, far above the ~(number of active constraints) a solve needs.
   int max_iterations = 0;
   // A constraint counts as violated when its residual exceeds feasibility_tolerance times its
-  // natural rounding scale |f_j| + ‖d_j‖·‖x‖ (relative, so row scaling does not matter). It is
+  // natural rounding scale |f_j| + ‖d_j‖·‖x‖ (relative, so row scaling does not matter), plus
+  // the rounding the iterate carries from its largest earlier value, 1000 ε ‖d_j‖ max‖x_k‖ (so
+  // a problem whose only feasible point is x = 0 with f = 0 is not called infeasible). It is
   // also the threshold below which a linearly dependent equality is accepted as redundant.
   double feasibility_tolerance = 1e-11;
   // A new constraint normal n counts as linearly dependent on the active ones when the part of
