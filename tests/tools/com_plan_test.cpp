@@ -50,21 +50,6 @@ std::string jsonStream(const std::vector<io::Frame>& frames) {
   return test::encode(frames, io::Encoding::Json);
 }
 
-// A scratch directory removed at the end of the test.
-class ScratchDir {
- public:
-  ScratchDir() {
-    char name[] = "/tmp/com-plan-test-XXXXXX";
-    if (::mkdtemp(name) == nullptr) throw std::runtime_error("mkdtemp");
-    path_ = name;
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
-
 ProcessResult comPlan(std::vector<std::string> args, const std::string& input) {
   args.insert(args.begin(), COM_PLAN_BINARY);
   return test::runProcess(args, input, std::size_t{1} << 30);
@@ -430,7 +415,7 @@ TEST(ComPlan, AFailingSolverKeepsAFinitePlanAndSaysSo) {
   // A time limit no solve can meet: every solve stops before its first iteration. The first
   // tick has no previous plan (the path regularizer is written), the others keep it; each due
   // tick has its MotionPlan, starting at the tick, and a solver_failed Event.
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string config = dir.file("late.yaml");
   std::ofstream(config) << "solver: {time_limit: 1e-12}\n";
   const WalkSpec spec{"trot", 0.3, 17};
@@ -584,7 +569,7 @@ TEST(ComPlanBadInput, EveryMalformedInputExitsWithOneLine) {
   // Bad flags and config.
   expectOneLine(comPlan({"--rate", "500"}, ""), 64, "--rate");
   expectOneLine(comPlan({"--dofs", "xy"}, ""), 64, "--dofs");
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string config = dir.file("bad.yaml");
   std::ofstream(config) << "costs: {initial_blend: 2}\n";
   expectOneLine(comPlan({"--config", config}, ""), 64, "costs.initial_blend");

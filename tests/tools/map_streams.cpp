@@ -163,17 +163,4 @@ ProcessResult mapScore(std::vector<std::string> args, const std::string& input) 
   return runProcess(args, input, kToolMemoryLimit);
 }
 
-ScratchDir::ScratchDir() {
-  static int counter = 0;
-  path_ = (std::filesystem::temp_directory_path() /
-           ("stride_map_tools_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
-              .string();
-  std::filesystem::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
 }  // namespace stride::test

@@ -82,15 +82,4 @@ inline constexpr std::size_t kToolMemoryLimit = std::size_t{1} << 30;  // 1 GiB 
 ProcessResult mapFuse(std::vector<std::string> args, const std::string& input = {});
 ProcessResult mapScore(std::vector<std::string> args, const std::string& input = {});
 
-// A scratch directory removed at the end of the test.
-class ScratchDir {
- public:
-  ScratchDir();
-  ~ScratchDir();
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
-
 }  // namespace stride::test

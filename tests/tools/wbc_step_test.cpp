@@ -45,20 +45,6 @@ std::string readText(const std::string& path) {
 const std::string kSource = STRIDE_SOURCE_DIR;
 const std::string kExamples = kSource + "/examples/";
 
-class ScratchDir {
- public:
-  ScratchDir() {
-    char name[] = "/tmp/wbc-step-test-XXXXXX";
-    if (::mkdtemp(name) == nullptr) throw std::runtime_error("mkdtemp");
-    path_ = name;
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
-
 ProcessResult wbcStep(std::vector<std::string> args, const std::string& input) {
   args.insert(args.begin(), WBC_STEP_BINARY);
   return test::runProcess(args, input, std::size_t{1} << 30);
@@ -284,7 +270,7 @@ TEST(WbcStep, AnInfeasiblePriorityOneIsAnEventAndAFiniteCommandWithinTheLimits) 
   // A minimum normal force of 2000 N per foot cannot be met by a 30 kg robot standing still:
   // priority 1 is relaxed (lib/wbc). The tool says so once in an Event (warning "relaxed")
   // before the first state and keeps writing finite commands within the 40 N m torque limits.
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string config = dir.file("strict.yaml");
   std::ofstream(config) << "friction: {min_normal_force: 2000}\n";
   const std::vector<io::Frame> in = standingStream(3);
@@ -345,7 +331,7 @@ TEST(WbcStep, BadInputAndBadFlagsExitWithOneLine) {
   expectOneLine(wbcStep({}, binaryStream({stateFrame(0, nj)})), 65, "RobotModel");
   // Bad flags and config.
   expectOneLine(wbcStep({"--friction-normal", "up"}, ""), 64, "--friction-normal");
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string config = dir.file("bad.yaml");
   std::ofstream(config) << "friction: {mu: -1}\n";
   expectOneLine(wbcStep({"--config", config}, ""), 64, "friction.mu");
@@ -386,7 +372,7 @@ Track trackOf(const std::string& record) {
 TEST(WbcStep, ClosedLoopStandsTenSecondsAndRecoversFromALateralPush) {
   // simulate + wbc-step alone (no plan, no schedule): the held first pose. The scenario pushes
   // the base with 10 N s along +y at 4 s.
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string record = dir.file("run.strd");
   const auto start = std::chrono::steady_clock::now();
   const ProcessResult r = test::runProcess(
