@@ -3,7 +3,9 @@
 // preceded by a JointCommand of its seq and every input frame is passed on; standing still with
 // no plan (the held first pose) or a constant MotionPlan at the measured CoM, the torques equal
 // lib/robot's static stance torques (an independent minimum-norm computation), with either
-// pyramid normal; bad input exits 65 and bad flags or config 64 with one line; and
+// pyramid normal; map normals tilted beyond the friction angle change the torques while the
+// plane option ignores them; an infeasible priority 1 is one Event and finite, limited torques;
+// bad input exits 65 and bad flags or config 64 with one line; and
 // `simulate --controller wbc-step` alone keeps the robot standing for 10 s and brings it back
 // after a 10 N s lateral push (the record's RobotStates against the start pose).
 #include <gtest/gtest.h>
@@ -42,20 +44,6 @@ std::string readText(const std::string& path) {
 
 const std::string kSource = STRIDE_SOURCE_DIR;
 const std::string kExamples = kSource + "/examples/";
-
-class ScratchDir {
- public:
-  ScratchDir() {
-    char name[] = "/tmp/wbc-step-test-XXXXXX";
-    if (::mkdtemp(name) == nullptr) throw std::runtime_error("mkdtemp");
-    path_ = name;
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 ProcessResult wbcStep(std::vector<std::string> args, const std::string& input) {
   args.insert(args.begin(), WBC_STEP_BINARY);
@@ -238,6 +226,75 @@ TEST(WbcStep, AConstantPlanAtTheCenterOfMassAndThePlaneNormalStandTheSame) {
   }
 }
 
+// An ElevationMap around the robot whose normal layers say the ground is tilted by `tilt` about
+// x (the robot itself stands level): layers in reverse name order, so a lookup must not assume
+// them sorted.
+io::Frame tiltedNormalMapFrame(double tilt) {
+  const int nx = 60, ny = 60;
+  const std::size_t cells = static_cast<std::size_t>(nx * ny);
+  const std::vector<float> n_x(cells, 0.0f), n_y(cells, static_cast<float>(-std::sin(tilt))),
+      n_z(cells, static_cast<float>(std::cos(tilt))), elevation(cells, 0.0f);
+  io::FrameBuilder b;
+  auto& f = b.fbb();
+  std::vector<flatbuffers::Offset<fb::MapLayer>> layers;
+  for (const auto& [name, data] : std::vector<std::pair<std::string, const std::vector<float>*>>{
+           {"normal_z", &n_z}, {"normal_y", &n_y}, {"normal_x", &n_x}, {"elevation", &elevation}}) {
+    const auto d = f.CreateVector(*data);
+    layers.push_back(fb::CreateMapLayer(f, f.CreateString(name), d));
+  }
+  const auto v = f.CreateVector(layers);
+  const fb::Vec2 origin(-0.6, -0.6);
+  return b.finish(fb::CreateElevationMap(f, 0.02, nx, ny, &origin, v), {0.0, 0, "map-score"});
+}
+
+TEST(WbcStep, TheMapsNormalsShapeThePyramidsAndThePlaneOptionIgnoresThem) {
+  // Normals tilted by 30° about x: with μ = 0.7 the inscribed pyramid's half-angle is 26°, so a
+  // vertical force lies outside every foot's pyramid and the static stance (vertical forces) is
+  // not a solution: --friction-normal map must change the torques. The plane through the feet
+  // is level, so --friction-normal plane gives the static torques as without a map.
+  std::vector<io::Frame> in = {robotModelFrame(), tiltedNormalMapFrame(30.0 * M_PI / 180.0)};
+  for (int k = 0; k < 2; ++k) in.push_back(stateFrame(k, exampleRobot().model.numJoints()));
+  const ProcessResult plane = wbcStep({"--friction-normal", "plane"}, binaryStream(in));
+  ASSERT_EQ(plane.status, 0) << plane.err;
+  expectStaticTorques(expectCommandsBeforeStates(in, test::decode(plane.out)));
+  const ProcessResult map = wbcStep({}, binaryStream(in));
+  ASSERT_EQ(map.status, 0) << map.err;
+  const auto commands = expectCommandsBeforeStates(in, test::decode(map.out));
+  ASSERT_EQ(commands.size(), 2u);
+  const VectorX tau = vecOf(commands[0].payload<fb::JointCommand>()->torque());
+  EXPECT_TRUE(tau.allFinite());
+  EXPECT_GT((tau - exampleRobot().tau_static).cwiseAbs().maxCoeff(), 1.0) << tau.transpose();
+}
+
+TEST(WbcStep, AnInfeasiblePriorityOneIsAnEventAndAFiniteCommandWithinTheLimits) {
+  // A minimum normal force of 2000 N per foot cannot be met by a 30 kg robot standing still:
+  // priority 1 is relaxed (lib/wbc). The tool says so once in an Event (warning "relaxed")
+  // before the first state and keeps writing finite commands within the 40 N m torque limits.
+  test::ScratchDir dir;
+  const std::string config = dir.file("strict.yaml");
+  std::ofstream(config) << "friction: {min_normal_force: 2000}\n";
+  const std::vector<io::Frame> in = standingStream(3);
+  const ProcessResult r = wbcStep({"--config", config}, binaryStream(in));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto out = test::decode(r.out);
+  const auto commands = expectCommandsBeforeStates(in, out);
+  ASSERT_EQ(commands.size(), 3u);
+  int events = 0;
+  for (const io::Frame& f : out) {
+    if (f.type() != fb::Payload::Event) continue;
+    ++events;
+    EXPECT_EQ(f.payload<fb::Event>()->code()->str(), "relaxed");
+    EXPECT_EQ(f.payload<fb::Event>()->level(), fb::EventLevel::Warning);
+    EXPECT_EQ(f.seq(), 0u);
+  }
+  EXPECT_EQ(events, 1);
+  for (const io::Frame& f : commands) {
+    const VectorX tau = vecOf(f.payload<fb::JointCommand>()->torque());
+    EXPECT_TRUE(tau.allFinite());
+    EXPECT_LE(tau.cwiseAbs().maxCoeff(), 40.0 + 1e-9);
+  }
+}
+
 TEST(WbcStep, BadInputAndBadFlagsExitWithOneLine) {
   const int nj = exampleRobot().model.numJoints();
   static const std::regex form("^wbc-step: frame [0-9]+ at byte [0-9]+: .+$");
@@ -274,7 +331,7 @@ TEST(WbcStep, BadInputAndBadFlagsExitWithOneLine) {
   expectOneLine(wbcStep({}, binaryStream({stateFrame(0, nj)})), 65, "RobotModel");
   // Bad flags and config.
   expectOneLine(wbcStep({"--friction-normal", "up"}, ""), 64, "--friction-normal");
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string config = dir.file("bad.yaml");
   std::ofstream(config) << "friction: {mu: -1}\n";
   expectOneLine(wbcStep({"--config", config}, ""), 64, "friction.mu");
@@ -315,7 +372,7 @@ Track trackOf(const std::string& record) {
 TEST(WbcStep, ClosedLoopStandsTenSecondsAndRecoversFromALateralPush) {
   // simulate + wbc-step alone (no plan, no schedule): the held first pose. The scenario pushes
   // the base with 10 N s along +y at 4 s.
-  ScratchDir dir;
+  test::ScratchDir dir;
   const std::string record = dir.file("run.strd");
   const auto start = std::chrono::steady_clock::now();
   const ProcessResult r = test::runProcess(
