@@ -1,6 +1,8 @@
 # Runs one closed loop (simulate with a controller pipeline) and checks its frames report:
 #   cmake -DSIMULATE=... -DFRAMES=... -DSCENARIO=... -DCONTROLLER=... -DRECORD=...
-#         -DMIN_DISTANCE=m -DMAX_VEL_RMS=m/s -P run_loop.cmake
+#         -DMIN_DISTANCE=m -DMAX_VEL_RMS=m/s [-DDURATION=s] [-DREPEAT=ON] -P run_loop.cmake
+# With REPEAT, the same run is made a second time and the two records must be the same bytes
+# (issue 9: same scenario and seed, byte-identical records).
 # The assertions are on the record (no fall, hip-to-foot limits, distance, velocity tracking),
 # never on wall-clock time.
 foreach(v SIMULATE FRAMES SCENARIO CONTROLLER RECORD MIN_DISTANCE MAX_VEL_RMS)
@@ -9,11 +11,30 @@ foreach(v SIMULATE FRAMES SCENARIO CONTROLLER RECORD MIN_DISTANCE MAX_VEL_RMS)
   endif()
 endforeach()
 # simulate exits 1 when the robot falls or misses the goal; the report says which.
-execute_process(
-  COMMAND ${SIMULATE} --scenario ${SCENARIO} --controller ${CONTROLLER} --record ${RECORD}
-  OUTPUT_FILE /dev/null ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc)
-if(NOT sim_rc EQUAL 0 AND NOT sim_rc EQUAL 1)
-  message(FATAL_ERROR "simulate exited ${sim_rc}: ${sim_err}")
+set(duration_args)
+if(DEFINED DURATION)
+  set(duration_args --duration ${DURATION})
+endif()
+set(records ${RECORD})
+if(REPEAT)
+  list(APPEND records ${RECORD}.again)
+endif()
+foreach(record IN LISTS records)
+  execute_process(
+    COMMAND ${SIMULATE} --scenario ${SCENARIO} ${duration_args} --controller ${CONTROLLER}
+            --record ${record}
+    OUTPUT_FILE /dev/null ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc)
+  if(NOT sim_rc EQUAL 0 AND NOT sim_rc EQUAL 1)
+    message(FATAL_ERROR "simulate exited ${sim_rc}: ${sim_err}")
+  endif()
+endforeach()
+if(REPEAT)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${RECORD} ${RECORD}.again
+    RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    message(FATAL_ERROR "the same scenario and seed gave two different records: ${RECORD}, "
+                        "${RECORD}.again")
+  endif()
 endif()
 execute_process(COMMAND ${FRAMES} report --json ${RECORD}
   OUTPUT_VARIABLE report ERROR_VARIABLE report_err RESULT_VARIABLE report_rc)
