@@ -19,7 +19,7 @@ foreach(module IN LISTS STRIDE_MODULES)
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module})
     install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stride/${module}
-            FILES_MATCHING PATTERN "*.hpp")
+            FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
   endif()
 endforeach()
 

@@ -2,6 +2,7 @@
 target_sources(stride PRIVATE
   configuration.cpp
   crba.cpp
+  detail/urdf_document.cpp
   dynamics_workspace.cpp
   forward_dynamics.cpp
   kinematics.cpp

@@ -1,8 +1,5 @@
 #include "stride/robot/urdf_loader.hpp"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
@@ -16,12 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "stride/robot/detail/urdf_document.hpp"
 #include "stride/robot/robot_config.hpp"
 #include "stride/robot/robot_error.hpp"
 
 namespace stride::robot {
 namespace {
 
+using detail::toIsometry;
 using Kind = RobotModelError::Kind;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -37,45 +36,10 @@ std::string quoted(const std::string& s) {
   return "'" + s + "'";
 }
 
-Isometry3 toIsometry(const urdf::Pose& pose) {
-  double x = 0, y = 0, z = 0, w = 1;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Quaternion(w, x, y, z).normalized().toRotationMatrix();
-  T.translation() = Vector3(pose.position.x, pose.position.y, pose.position.z);
-  return T;
-}
-
-// urdfdom reports problems through console_bridge and returns null; the handler collects them
-// for the exception instead of letting the library print to stderr.
-class MessageCollector : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
-    if (!text_.empty()) text_ += "; ";
-    text_ += text;
-  }
-  const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
-};
-
 urdf::ModelInterfaceSharedPtr parseUrdf(std::string_view urdf_text) {
-  MessageCollector collector;
-  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
-  console_bridge::useOutputHandler(&collector);
-  urdf::ModelInterfaceSharedPtr model;
-  std::string exception_text;
-  try {
-    model = urdf::parseURDF(std::string(urdf_text));
-  } catch (const std::exception& e) {
-    exception_text = e.what();
-  }
-  console_bridge::useOutputHandler(previous);
-  if (model) return model;
-  std::string message = collector.text();
-  if (!exception_text.empty()) message += (message.empty() ? "" : "; ") + exception_text;
+  detail::UrdfDocument document = detail::parseUrdfDocument(urdf_text);
+  if (document.model) return document.model;
+  std::string message = document.messages;
   if (message.empty()) message = "not a URDF document";
   // Every link having a parent means the joints close a loop.
   const Kind kind =

@@ -7,14 +7,16 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <stdexcept>
 
+#include "stride/robot/detail/urdf_document.hpp"
+
 namespace stride::sim {
 namespace {
+
+using robot::detail::toIsometry;
 
 // Large enough never to clip a robot's velocities (Bullet clamps every coordinate to 100).
 constexpr double kMaxCoordinateVelocity = 1e6;
@@ -42,37 +44,10 @@ Isometry3 fromBt(const btTransform& T) {
   return out;
 }
 
-Isometry3 toIsometry(const urdf::Pose& pose) {
-  double x = 0, y = 0, z = 0, w = 1;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Quaternion(w, x, y, z).normalized().toRotationMatrix();
-  T.translation() = Vector3(pose.position.x, pose.position.y, pose.position.z);
-  return T;
-}
-
-class Silence : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
-      text_ += (text_.empty() ? "" : "; ") + text;
-  }
-  std::string text_;
-};
-
 urdf::ModelInterfaceSharedPtr parse(std::string_view urdf_text) {
-  Silence silence;
-  console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
-  console_bridge::useOutputHandler(&silence);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(std::string(urdf_text));
-  } catch (const std::exception& e) {
-    silence.text_ += e.what();
-  }
-  console_bridge::useOutputHandler(previous);
-  if (!model) throw std::invalid_argument("multibody builder: URDF: " + silence.text_);
-  return model;
+  robot::detail::UrdfDocument document = robot::detail::parseUrdfDocument(urdf_text);
+  if (!document.model) throw std::invalid_argument("multibody builder: URDF: " + document.messages);
+  return document.model;
 }
 
 // The link's centre-of-mass frame along its principal axes, where Bullet wants the link frame.
