@@ -87,9 +87,8 @@ TEST(RobotFlag, MissingFileExits66AndAGoodRobotIsAccepted) {
     EXPECT_NE(r.err.find("no_such_robot.urdf"), std::string::npos) << r.err;
 
     std::vector<std::string> argv = tool.argv;
-    for (const char* a : {"--robot", "", "--robot-config", ""}) argv.emplace_back(a);
-    argv[argv.size() - 3] = robots + "small_quad.urdf";
-    argv[argv.size() - 1] = robots + "small_quad.yaml";
+    argv.insert(argv.end(), {"--robot", robots + "small_quad.urdf", "--robot-config",
+                             robots + "small_quad.yaml"});
     r = runProcess(argv);
     if (tool.name == "simulate") {
       // It ran the robot: 1 only says a 10 ms run does not reach the scenario's goal.
