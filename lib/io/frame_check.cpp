@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <flatbuffers/flatbuffers.h>
@@ -271,6 +272,18 @@ std::string checkArraySizes(const fb::Frame& frame) {
     const std::uint64_t cells = std::uint64_t{map->nx()} * map->ny();
     if (map->layers() != nullptr) {
       for (uoffset_t i = 0; i < map->layers()->size(); ++i) {
+        // The schema keys layers by name and readers find one by binary search, so an unsorted
+        // (or duplicated) list would make a present layer look missing: reject it here.
+        const auto* name = map->layers()->Get(i)->name();
+        if (name == nullptr) return "payload.layers[" + std::to_string(i) + "] has no name";
+        if (i > 0) {
+          const auto* previous = map->layers()->Get(i - 1)->name();
+          if (previous->string_view() >= name->string_view()) {
+            return "payload.layers[" + std::to_string(i) + "] \"" + name->str() +
+                   "\" is not after \"" + previous->str() +
+                   "\": layers must be sorted by name, without repeats";
+          }
+        }
         const auto* data = map->layers()->Get(i)->data();
         const std::uint64_t n = data == nullptr ? 0 : data->size();
         if (n != cells) {

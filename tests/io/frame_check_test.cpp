@@ -104,6 +104,31 @@ TEST(FrameCheck, MapLayersMayHoldNaNButPointsMayNot) {
             "Infinity at payload.points[1801], a field that must be finite");
 }
 
+// The schema keys layers by name and layerView() binary-searches them, so an unsorted list would
+// hide a layer that is there; the fuzzer found such a map passing the check.
+TEST(FrameCheck, MapLayersMustBeSortedByNameWithoutRepeats) {
+  std::vector<float> data(6, 0.0f);
+  const auto map_with = [&](flatbuffers::FlatBufferBuilder& fbb, std::vector<const char*> names) {
+    std::vector<flatbuffers::Offset<fb::MapLayer>> layers;
+    for (const char* n : names) layers.push_back(fb::CreateMapLayerDirect(fbb, n, &data));
+    // Not the ...Direct() creator: it sorts keyed tables itself.
+    return fb::CreateElevationMap(fbb, 0.1, 3, 2, nullptr, fbb.CreateVector(layers));
+  };
+  flatbuffers::FlatBufferBuilder sorted;
+  EXPECT_EQ(verdict(sorted, map_with(sorted, {"Variance", "elevation", "normal_x"})), "");
+  flatbuffers::FlatBufferBuilder unsorted;  // byte order: upper case sorts first
+  EXPECT_EQ(verdict(unsorted, map_with(unsorted, {"elevation", "Variance"})),
+            "payload.layers[1] \"Variance\" is not after \"elevation\": layers must be sorted by "
+            "name, without repeats");
+  flatbuffers::FlatBufferBuilder repeated;
+  EXPECT_EQ(verdict(repeated, map_with(repeated, {"elevation", "elevation"})),
+            "payload.layers[1] \"elevation\" is not after \"elevation\": layers must be sorted "
+            "by name, without repeats");
+  // A nameless layer never gets this far: the verifier requires key fields.
+  flatbuffers::FlatBufferBuilder nameless;
+  EXPECT_NE(verdict(nameless, map_with(nameless, {nullptr})), "");
+}
+
 TEST(FrameCheck, ArraySizesOfTheZeroCopyViews) {
   flatbuffers::FlatBufferBuilder fbb;
   std::vector<float> data(5, 0.0f);

@@ -119,6 +119,19 @@ TEST(FramesBadInput, NaNInAForbiddenField) {
                   "NaN at payload.joint_position[1], a field that must be finite");
 }
 
+TEST(FramesBadInput, MapLayersOutOfNameOrder) {
+  // The fuzzer's find: layers not sorted by their key name (readers binary-search them).
+  const std::string path = std::string(STRIDE_SOURCE_DIR) + "/tests/io/corpus/bad_layer_order.strd";
+  const ProcessResult r = frames({"cat", "--json", path});
+  EXPECT_EQ(r.status, 65) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("frame 0 at byte 0: payload.layers[1] \"variance\" is not after "
+                       "\"zlevation\""),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST(FramesBadInput, NamesTheFileItCameFrom) {
   const std::string path = ::testing::TempDir() + "frames_bad_input.strd";
   {

@@ -99,7 +99,8 @@ io::Frame elevationMapFrame(double stamp, std::uint64_t seq, const GridGeometry&
     const auto d = f.CreateVector(data);
     offsets.push_back(fb::CreateMapLayer(f, f.CreateString(name), d));
   }
-  const auto v = f.CreateVector(offsets);
+  // Sorted by name, as the schema requires (the readers reject an unsorted list).
+  const auto v = f.CreateVectorOfSortedTables(offsets.data(), offsets.size());
   const fb::Vec2 origin = io::toFb(g.origin);
   return b.finish(fb::CreateElevationMap(f, g.resolution, static_cast<std::uint32_t>(g.nx),
                                          static_cast<std::uint32_t>(g.ny), &origin, v),

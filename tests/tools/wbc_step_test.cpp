@@ -227,8 +227,7 @@ TEST(WbcStep, AConstantPlanAtTheCenterOfMassAndThePlaneNormalStandTheSame) {
 }
 
 // An ElevationMap around the robot whose normal layers say the ground is tilted by `tilt` about
-// x (the robot itself stands level): layers in reverse name order, so a lookup must not assume
-// them sorted.
+// x (the robot itself stands level).
 io::Frame tiltedNormalMapFrame(double tilt) {
   const int nx = 60, ny = 60;
   const std::size_t cells = static_cast<std::size_t>(nx * ny);
@@ -238,7 +237,7 @@ io::Frame tiltedNormalMapFrame(double tilt) {
   auto& f = b.fbb();
   std::vector<flatbuffers::Offset<fb::MapLayer>> layers;
   for (const auto& [name, data] : std::vector<std::pair<std::string, const std::vector<float>*>>{
-           {"normal_z", &n_z}, {"normal_y", &n_y}, {"normal_x", &n_x}, {"elevation", &elevation}}) {
+           {"elevation", &elevation}, {"normal_x", &n_x}, {"normal_y", &n_y}, {"normal_z", &n_z}}) {
     const auto d = f.CreateVector(*data);
     layers.push_back(fb::CreateMapLayer(f, f.CreateString(name), d));
   }
