@@ -34,6 +34,25 @@ if(STRIDE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Build time (issue 2: a clean build on 2 cores under 10 minutes). Most of a TU's time here is
+# Eigen's template instantiation and its debug info, so:
+#  * lib/ and tools/ keep full RelWithDebInfo -g, but without GCC's variable-tracking
+#    assignments pass (-fno-var-tracking-assignments: 5-17% of the compile time of an Eigen-heavy
+#    TU). The trade-off: in optimized code gdb shows fewer variables' values (more "optimized
+#    out", locations less precise); backtraces, line stepping, types and breakpoints are unchanged.
+#  * tests/ and tests/bench get line tables only (-g1, see tests/CMakeLists.txt).
+#  * precompiled headers (GCC only: the sanitize and fuzz builds use clang) for the headers every
+#    TU of a target parses: Eigen for libstride (lib/CMakeLists.txt); CLI11, the tool skeleton,
+#    the FlatBuffers headers, Eigen and yaml-cpp for tools/ (tools/common/CMakeLists.txt). Not
+#    for the tests (see tests/CMakeLists.txt).
+add_compile_options(
+  $<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU>,$<CONFIG:RelWithDebInfo>>:-fno-var-tracking-assignments>)
+option(STRIDE_PCH "Precompiled headers for libstride and the tools (GCC)" ON)
+set(STRIDE_USE_PCH OFF)
+if(STRIDE_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT STRIDE_SANITIZE AND NOT STRIDE_FUZZ)
+  set(STRIDE_USE_PCH ON)
+endif()
+
 # --- dependencies: Debian 12 packages, installed by ./install-deps.sh -------------------------
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

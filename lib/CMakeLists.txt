@@ -12,6 +12,12 @@ target_include_directories(stride PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride PUBLIC Eigen3::Eigen flatbuffers::flatbuffers_shared)
 target_compile_definitions(stride PUBLIC STRIDE_VERSION="${PROJECT_VERSION}")
+# Eigen is parsed by nearly every source of libstride (~1.3 s each): parse it once (see the
+# build-time note in the top-level CMakeLists.txt). Sources of other targets are not affected.
+if(STRIDE_USE_PCH)
+  target_precompile_headers(stride PRIVATE <Eigen/Dense> <vector> <string> <memory> <algorithm>
+                                           <cmath>)
+endif()
 
 foreach(module IN LISTS STRIDE_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -3,6 +3,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Build time (issue 2, see the top-level CMakeLists.txt): test and benchmark binaries get line
+# tables only (-g1) instead of full RelWithDebInfo -g, which halves the debug-info cost of their
+# Eigen-heavy TUs (~35% of a test TU's compile time). Backtraces, sanitizer reports, perf and
+# gdb's breakpoints and line stepping still work; gdb can't print locals in them (rebuild a test
+# with -g for that). lib/ and tools/ keep full -g.
+add_compile_options($<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>,$<CONFIG:RelWithDebInfo>>:-g1>)
+
+# No precompiled header for the tests: with GoogleTest + Eigen precompiled (which saved ~1.5 s
+# per test TU), GCC 12 no longer treats std::string's inlined code as system-header code and
+# 18 test TUs fail on its known false positive -Warray-bounds in char_traits::copy
+# (operator+ on strings), which -Werror makes fatal.
+
 # stride_add_gtest(NAME <name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(stride_add_gtest)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})

@@ -9,3 +9,12 @@ add_library(stride_tool STATIC
   tool.cpp)
 target_include_directories(stride_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(stride_tool PUBLIC stride CLI11::CLI11)
+# The headers every tool TU parses (CLI11, the skeleton, the FlatBuffers headers, Eigen,
+# yaml-cpp: ~4 s of each TU's front end), precompiled once here; tools/CMakeLists.txt reuses
+# this PCH for every tool (same flags; see the build-time note in the top-level CMakeLists.txt).
+if(STRIDE_USE_PCH)
+  target_precompile_headers(stride_tool PRIVATE
+    <CLI/CLI.hpp> <Eigen/Dense> <yaml-cpp/yaml.h>
+    ${CMAKE_CURRENT_SOURCE_DIR}/tool.hpp ${CMAKE_CURRENT_SOURCE_DIR}/robot_source.hpp
+    <vector> <string> <map> <memory> <optional> <functional> <chrono> <algorithm> <cmath>)
+endif()
