@@ -83,12 +83,14 @@ FootholdGenerator::FootholdGenerator(int legs, const FootholdParams& params)
   result_.solve.variables = qp_.variableCount();
 }
 
-double FootholdGenerator::heightAt(const Position& xy_w, const TerrainMap* map) const {
-  if (params_.use_terrain && map != nullptr) {
-    const double z = map->elevationAt(xy_w);
-    if (std::isfinite(z)) return z;
-  }
-  return plane_.heightAt(xy_w);
+double FootholdGenerator::heightAt(const Position& xy_w, const TerrainMap* map, int leg) const {
+  // Without terrain, the thesis' baseline: footholds on the virtual plane (3.1).
+  if (!params_.use_terrain || map == nullptr) return plane_.heightAt(xy_w);
+  const double z = map->elevationAt(xy_w);
+  if (std::isfinite(z)) return z;
+  const Vector3& own = last_stance_.col(leg);
+  const double along_plane = own.z() + plane_.heightAt(xy_w) - plane_.heightAt(own.head<2>());
+  return std::min(own.z(), along_plane);
 }
 
 Vector3 FootholdGenerator::normalAt(const Position& xy_w, const TerrainMap* map) const {
@@ -97,10 +99,10 @@ Vector3 FootholdGenerator::normalAt(const Position& xy_w, const TerrainMap* map)
   return plane_.normal();
 }
 
-Vector3 FootholdGenerator::lift(const Vector3& plane_point, const TerrainMap* map) const {
+Vector3 FootholdGenerator::lift(const Vector3& plane_point, const TerrainMap* map, int leg) const {
   // Footholds are optimized in the plane; their height comes from the map (3.1).
   const Position xy = plane_point.head<2>();
-  return Vector3(xy.x(), xy.y(), heightAt(xy, map));
+  return Vector3(xy.x(), xy.y(), heightAt(xy, map, leg));
 }
 
 const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
@@ -176,9 +178,9 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     // Eq. 3.3
     const Position r_des = r_ff + r_fb;
 
-    leg.nominal = lift(plane_.toWorld(r_def), map);
+    leg.nominal = lift(plane_.toWorld(r_def), map, i);
     leg.feedforward = plane_.toWorld(r_ff);
-    leg.lip = lift(plane_.toWorld(r_des), map);
+    leg.lip = lift(plane_.toWorld(r_des), map, i);
     leg.edge.setConstant(kNaN);
     leg.step_over = false;
     leg.safety_constrained = false;
@@ -189,7 +191,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
       const Position target = plane_.toWorld(r_des).head<2>();
       const TerrainEdge edge = searchTerrainEdge(*map, start, target, search);  // 3.3.1
       if (edge.found) {
-        leg.edge << edge.edge, heightAt(edge.edge, map);
+        leg.edge << edge.edge, heightAt(edge.edge, map, i);
         const Eigen::Vector2d& r_hat = edge.direction;
         // Which side of the unsafe run the reach polygon can keep the foot on, by the safety
         // margin: its farthest vertex along the side's normal.
@@ -237,7 +239,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
       }
     }
     corrected_p_.col(i) = r_corr;
-    leg.corrected = lift(plane_.toWorld(r_corr), map);
+    leg.corrected = lift(plane_.toWorld(r_corr), map, i);
     const Position r_prev = has_previous_ ? plane_.toPlane(previous_.col(i)) : r_corr;
     // The reach polygon around r_Def (the nominal stance under the hip): around the bare hip,
     // the nominal stance offset alone used most of it, leaving little room for Eq. 3.1-3.2.
@@ -264,7 +266,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   if (solve.status == qp::QpStatus::kOptimal) {
     for (int i = 0; i < legs_; ++i) {
       previous_.col(i) = plane_.toWorld(qp_.solution(i));
-      result_.legs[i].optimized = lift(previous_.col(i), map);
+      result_.legs[i].optimized = lift(previous_.col(i), map, i);
     }
     has_previous_ = true;
   } else {
@@ -274,7 +276,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     for (int i = 0; i < legs_; ++i) {
       const Vector3 point =
           has_previous_ ? previous_.col(i).eval() : plane_.toWorld(corrected_p_.col(i));
-      result_.legs[i].optimized = lift(point, map);
+      result_.legs[i].optimized = lift(point, map, i);
     }
   }
   for (LegFoothold& leg : result_.legs) leg.normal = normalAt(leg.optimized.head<2>(), map);

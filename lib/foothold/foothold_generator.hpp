@@ -137,8 +137,14 @@ class FootholdGenerator {
   const VirtualPlane& plane() const { return plane_; }
   // Terrain normal (unit, W) at x, y: the map's normal layer where known, else the plane's.
   Vector3 normalAt(const Position& xy_w, const TerrainMap* map) const;
-  // Height (W z) at x, y: the map's elevation where known and terrain is used, else the plane's.
-  double heightAt(const Position& xy_w, const TerrainMap* map) const;
+  // Height (W z) of a foothold of `leg` at x, y: the plane's without terrain (the baseline),
+  // else the map's elevation. On a cell the sensor never saw (e.g. behind the start pose, where
+  // the hind feet step first) the lower of two guesses: the plane's slope carried from the leg's
+  // own last stance position, and that position's height. The plane alone is badly off where the
+  // feet stand on two levels (front feet on a step: 7 cm above the floor at the hind feet); and
+  // guessing low errs safely: a foot that lands early is caught by the stance logic, one that
+  // lands late leaves the trunk on fewer legs than planned.
+  double heightAt(const Position& xy_w, const TerrainMap* map, int leg) const;
   // Forgets the previous solution (Eq. 3.9 then tracks the corrected foothold only).
   void reset() {
     has_previous_ = false;
@@ -146,7 +152,7 @@ class FootholdGenerator {
   }
 
  private:
-  Vector3 lift(const Vector3& plane_point, const TerrainMap* map) const;
+  Vector3 lift(const Vector3& plane_point, const TerrainMap* map, int leg) const;
 
   int legs_;
   FootholdParams params_;

@@ -2,7 +2,8 @@
 // footholds are the default stance; a commanded velocity moves them by exactly Eq. 3.1's
 // feed-forward term and a velocity error by Eq. 3.2's feedback term; with an unsafe strip no
 // optimized foothold comes within the safety margin of it and a foot within d_crit steps beyond
-// it (Eq. 3.6); the reach constraints hold in every solution (invariant over random inputs).
+// it (Eq. 3.6); the reach constraints hold in every solution (invariant over random inputs);
+// a foothold on a cell the map has not seen takes the lower of two closed-form guesses.
 #include "stride/foothold/foothold_generator.hpp"
 
 #include <cmath>
@@ -337,6 +338,40 @@ TEST(FootholdGenerator, HeightsAndNormalsComeFromTheMap) {
   baseline.use_terrain = false;
   FootholdGenerator blind(4, baseline);
   EXPECT_NEAR(blind.compute(in, &view).legs[0].optimized.z(), 0.0, 1e-12);
+}
+
+TEST(FootholdGenerator, UnmappedCellsTakeTheLowerOfTheLegsOwnHeightAndThePlanes) {
+  // Front feet on a 14 cm step, hind feet on the floor 10 cm behind their hips, the floor under
+  // the hind legs never seen (NaN). The plane through the feet rises 0.14 / 0.6 per metre, so
+  // it puts the hind footholds (10 cm ahead) 2.3 cm above the floor; the leg's own last
+  // stance height is the floor's. Exact: the lower guess.
+  test::TestMap map(0.02, 100, 100, -1.0, -1.0);
+  map.stepX(0.5, 0.14);
+  map.forEachCell([&](std::size_t i, const Position& c) {
+    if (c.x() < 0.2) map.elevation[i] = std::nanf("");
+  });
+  const TerrainMap view = map.view();
+  FootholdInput in = test::standingInput(0.35, 0.0, 0.0, 0.4, Vector3(-0.1, 0.0, 0.0));
+  in.p_w_foot(2, 0) = in.p_w_foot(2, 1) = 0.14;
+  FootholdGenerator generator(4, FootholdParams{});
+  const FootholdResult& result = generator.compute(in, &view);
+  for (int i : {2, 3}) {
+    EXPECT_GT(generator.plane().heightAt(result.legs[i].optimized.head<2>()), 0.02);
+    EXPECT_NEAR(result.legs[i].optimized.z(), 0.0, 1e-12) << i;
+    EXPECT_NEAR(result.legs[i].nominal.z(), 0.0, 1e-12) << i;
+  }
+  EXPECT_NEAR(result.legs[0].optimized.z(), 0.14, 1e-6);
+
+  // Downhill, a uniform 20 % slope and no cell known: the plane is the lower guess, and exact.
+  test::TestMap unseen(0.02, 100, 100, -1.0, -1.0);
+  unseen.forEachCell([&](std::size_t i, const Position&) { unseen.elevation[i] = std::nanf(""); });
+  const TerrainMap unseen_view = unseen.view();
+  FootholdInput slope = test::standingInput(0.0, 0.0, 0.0, 0.4, Vector3(-0.1, 0.0, 0.0));
+  for (int i = 0; i < 4; ++i) slope.p_w_foot(2, i) = -0.2 * slope.p_w_foot(0, i);
+  FootholdGenerator downhill(4, FootholdParams{});
+  for (const LegFoothold& leg : downhill.compute(slope, &unseen_view).legs) {
+    EXPECT_NEAR(leg.optimized.z(), -0.2 * leg.optimized.x(), 1e-9);
+  }
 }
 
 TEST(FootholdGenerator, PreviousSolutionDampsJumps) {
