@@ -32,7 +32,7 @@ void checkParams(const FootholdParams& p, int legs) {
   if (!non_negative(p.feedforward_scale) || !non_negative(p.feedback_gain) ||
       !non_negative(p.edge_weight) || !positive(p.edge_sigma) ||
       !non_negative(p.critical_distance) || !non_negative(p.safety_margin) ||
-      !non_negative(p.step_over_search)) {
+      !non_negative(p.step_over_search) || !non_negative(p.min_edge_width)) {
     throw std::invalid_argument(
         "FootholdGenerator: gains, edge weight, distances must be >= 0 and edge_sigma > 0");
   }
@@ -148,6 +148,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   search.extension = params_.safety_margin;
   search.exit_search = params_.step_over_search;
   search.unknown_is_unsafe = params_.unknown_is_unsafe;
+  search.min_run_length = params_.min_edge_width;
 
   qp_.clearHalfPlanes();
   for (int i = 0; i < legs_; ++i) {

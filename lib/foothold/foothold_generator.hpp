@@ -48,8 +48,9 @@ struct FootholdParams {
   double safety_margin = 0.05;      // m kept from unsafe cells by the QP's safety half-planes
   double step_over_search = 0.40;   // m beyond the edge searched for the end of the unsafe run
   bool unknown_is_unsafe = false;   // NaN score cells count as unsafe
-  bool use_terrain = true;          // false: the perception-less baseline (--no-terrain)
-  FootholdQpWeights weights;        // W_Corr, W_Prev (Eq. 3.8-3.9)
+  double min_edge_width = 0.03;  // m: shorter unsafe runs on the search line are noise, not edges
+  bool use_terrain = true;       // false: the perception-less baseline (--no-terrain)
+  FootholdQpWeights weights;     // W_Corr, W_Prev (Eq. 3.8-3.9)
   // Reach polygon (P, m) around each default foothold r_Def (the projected hip plus the
   // default offset), counter-clockwise; empty: an octagon with inner radius 0.2 m
   // (octagonReachPolygon(0.2)).

@@ -75,6 +75,10 @@ TerrainEdge searchTerrainEdge(const TerrainMap& map, const Position& start, cons
           last_unsafe = cell;
           return true;
         }
+        if (s_in - edge.edge_distance < settings.min_run_length) {
+          edge.found = false;  // a speckle: look on behind it
+          return true;
+        }
         edge.exit_found = true;
         edge.exit_distance = s_in;
         edge.exit = start + s_in * edge.direction;

@@ -14,6 +14,12 @@ struct EdgeSearchSettings {
                               // (within the safety margin) still sees it
   double exit_search = 0.40;  // m beyond the edge searched for the end of the unsafe run
   bool unknown_is_unsafe = false;  // NaN score cells count as unsafe (else as not unsafe)
+  // m: an unsafe run shorter than this along the line is skipped as noise and the search goes
+  // on behind it. A real edge makes a band as wide as the score's neighbourhood (normals and
+  // curvature over a 5 cm radius: 4-5 cells of a 2 cm map); sensor noise makes single cells,
+  // and taking one of them for the edge (a step-over lands w beyond it) can put the foot on the
+  // real band just behind. 0: every run is an edge.
+  double min_run_length = 0.0;
 };
 
 struct TerrainEdge {

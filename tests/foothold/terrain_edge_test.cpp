@@ -1,7 +1,7 @@
 // Terrain edge estimation (3.3.1): the grid traversal visits exactly the cells a densely sampled
 // segment touches (reference: dense sampling), and the search finds the first unsafe cell, the
 // end of the unsafe run and the edge directions of an axis-aligned strip at their analytic
-// positions.
+// positions; runs shorter than the minimum (noise speckles) are skipped.
 #include "stride/foothold/terrain_edge.hpp"
 
 #include <cmath>
@@ -108,6 +108,31 @@ TEST_F(StripMap, WideUnsafeRegionHasNoExitWithinTheSearch) {
   const TerrainEdge edge = searchTerrainEdge(map_.view(), {0.4, 0.0}, {0.65, 0.0}, settings);
   EXPECT_TRUE(edge.found);
   EXPECT_FALSE(edge.exit_found);
+}
+
+TEST_F(StripMap, RunsShorterThanTheMinimumAreSkippedAsNoise) {
+  // A one-cell speckle at [0.50, 0.52) before the strip [0.60, 0.70). Taken as the edge, its
+  // end (0.52) would be stepped over by w = 0.1 to 0.62: into the strip.
+  map_.unsafeStripX(0.50, 0.52);
+  EdgeSearchSettings settings;
+  const TerrainEdge speckle = searchTerrainEdge(map_.view(), {0.41, 0.0}, {0.55, 0.0}, settings);
+  ASSERT_TRUE(speckle.exit_found);
+  EXPECT_NEAR(speckle.edge.x(), 0.50, 1e-12);
+  EXPECT_NEAR(speckle.exit.x(), 0.52, 1e-12);
+  settings.min_run_length = 0.03;
+  const TerrainEdge edge = searchTerrainEdge(map_.view(), {0.41, 0.0}, {0.55, 0.0}, settings);
+  ASSERT_TRUE(edge.found);  // the strip, within the 5 cm extension beyond the target
+  EXPECT_NEAR(edge.edge.x(), 0.60, 1e-12);
+  EXPECT_NEAR(edge.edge_distance, 0.60 - 0.41, 1e-12);
+  ASSERT_TRUE(edge.exit_found);
+  EXPECT_NEAR(edge.exit.x(), 0.70, 1e-12);
+  EXPECT_TRUE(edge.edge_normal.isApprox(Eigen::Vector2d(-1.0, 0.0)));
+  // A speckle under the foot itself is skipped the same way; nothing else on a short line.
+  EXPECT_FALSE(searchTerrainEdge(map_.view(), {0.51, 0.0}, {0.53, 0.0}, settings).found);
+  // The strip itself (10 cm) is longer than the minimum.
+  settings.min_run_length = 0.09;
+  EXPECT_NEAR(searchTerrainEdge(map_.view(), {0.53, 0.0}, {0.64, 0.0}, settings).edge.x(), 0.60,
+              1e-12);
 }
 
 TEST(TerrainEdge, UnknownCellsCountAsConfigured) {

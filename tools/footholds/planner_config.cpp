@@ -21,6 +21,7 @@ void readConfig(const std::string& path, ToolConfig& config) {
   fh.read("safety_margin", p.safety_margin);
   fh.read("step_over_search", p.step_over_search);
   fh.read("unknown_is_unsafe", p.unknown_is_unsafe);
+  fh.read("min_edge_width", p.min_edge_width);
   fh.read("reach_radius", config.reach_radius);
   std::string stance = config.nominal_stance ? "nominal" : "hip";
   fh.read("default_stance", stance);
