@@ -352,7 +352,7 @@ TEST(MapScoreBadInput, EveryMalformedInputExitsWithOneLine) {
   expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":2,\"layers\":"
                                              "[{\"name\":\"elevation\",\"data\":[0,0,0,0,0,0]},"
                                              "{\"name\":\"elevation\",\"data\":[1,1,1,1,1,1]}]")),
-                  "two layers named \"elevation\"");
+                  "payload.layers[1] \"elevation\" is not after \"elevation\"");
 }
 
 }  // namespace

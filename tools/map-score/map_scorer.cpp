@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -67,15 +66,7 @@ void MapScorer::check(const io::Frame& frame) const {
                          " m is coarser than the normal radius " +
                          number(processor_.config().normal_radius) + " m (map-score --config)");
   }
-  std::set<std::string_view> names;
-  if (m.layers() != nullptr) {
-    for (const fb::MapLayer* l : *m.layers()) {
-      const std::string_view name = l->name() != nullptr ? l->name()->string_view() : "";
-      if (!names.insert(name).second) {
-        malformed(frame, "ElevationMap has two layers named \"" + std::string(name) + "\"");
-      }
-    }
-  }
+  // Repeated layer names never get here: the reader requires names sorted without repeats.
   if (layerData(m, map::layer::kElevation) == nullptr) {
     malformed(frame, "ElevationMap without an elevation layer");
   }
