@@ -1,8 +1,10 @@
 # Runs one closed loop (simulate with a controller pipeline) and checks its frames report:
 #   cmake -DSIMULATE=... -DFRAMES=... -DSCENARIO=... -DCONTROLLER=... -DRECORD=...
-#         -DMIN_DISTANCE=m -DMAX_VEL_RMS=m/s [-DDURATION=s] [-DREPEAT=ON] -P run_loop.cmake
+#         -DMIN_DISTANCE=m -DMAX_VEL_RMS=m/s [-DDURATION=s] [-DREPEAT=ON] [-DREQUIRE_SUCCESS=ON]
+#         -P run_loop.cmake
 # With REPEAT, the same run is made a second time and the two records must be the same bytes
-# (issue 9: same scenario and seed, byte-identical records).
+# (issue 9: same scenario and seed, byte-identical records). With REQUIRE_SUCCESS the report's
+# success (the scenario's goal reached, no fall) must be true.
 # The assertions are on the record (no fall, hip-to-foot limits, distance, velocity tracking),
 # never on wall-clock time.
 foreach(v SIMULATE FRAMES SCENARIO CONTROLLER RECORD MIN_DISTANCE MAX_VEL_RMS)
@@ -46,7 +48,11 @@ string(JSON fell GET "${report}" fell)
 string(JSON violations GET "${report}" hip_foot_violations)
 string(JSON distance GET "${report}" distance)
 string(JSON vel_rms GET "${report}" vel_rms)
+string(JSON success GET "${report}" success)
 set(failures "")
+if(REQUIRE_SUCCESS AND NOT success)
+  list(APPEND failures "no success (the scenario's goal was not reached)")
+endif()
 if(fell)
   string(JSON why GET "${report}" fell_reason)
   list(APPEND failures "the robot fell (${why})")
