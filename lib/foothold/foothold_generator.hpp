@@ -48,8 +48,9 @@ struct FootholdParams {
   double safety_margin = 0.05;      // m kept from unsafe cells by the QP's safety half-planes
   double step_over_search = 0.40;   // m beyond the edge searched for the end of the unsafe run
   bool unknown_is_unsafe = false;   // NaN score cells count as unsafe
-  bool use_terrain = true;          // false: the perception-less baseline (--no-terrain)
-  FootholdQpWeights weights;        // W_Corr, W_Prev (Eq. 3.8-3.9)
+  double min_edge_width = 0.03;  // m: shorter unsafe runs on the search line are noise, not edges
+  bool use_terrain = true;       // false: the perception-less baseline (--no-terrain)
+  FootholdQpWeights weights;     // W_Corr, W_Prev (Eq. 3.8-3.9)
   // Reach polygon (P, m) around each default foothold r_Def (the projected hip plus the
   // default offset), counter-clockwise; empty: an octagon with inner radius 0.2 m
   // (octagonReachPolygon(0.2)).
@@ -137,8 +138,14 @@ class FootholdGenerator {
   const VirtualPlane& plane() const { return plane_; }
   // Terrain normal (unit, W) at x, y: the map's normal layer where known, else the plane's.
   Vector3 normalAt(const Position& xy_w, const TerrainMap* map) const;
-  // Height (W z) at x, y: the map's elevation where known and terrain is used, else the plane's.
-  double heightAt(const Position& xy_w, const TerrainMap* map) const;
+  // Height (W z) of a foothold of `leg` at x, y: the plane's without terrain (the baseline),
+  // else the map's elevation. On a cell the sensor never saw (e.g. behind the start pose, where
+  // the hind feet step first) the lower of two guesses: the plane's slope carried from the leg's
+  // own last stance position, and that position's height. The plane alone is badly off where the
+  // feet stand on two levels (front feet on a step: 7 cm above the floor at the hind feet); and
+  // guessing low errs safely: a foot that lands early is caught by the stance logic, one that
+  // lands late leaves the trunk on fewer legs than planned.
+  double heightAt(const Position& xy_w, const TerrainMap* map, int leg) const;
   // Forgets the previous solution (Eq. 3.9 then tracks the corrected foothold only).
   void reset() {
     has_previous_ = false;
@@ -146,7 +153,7 @@ class FootholdGenerator {
   }
 
  private:
-  Vector3 lift(const Vector3& plane_point, const TerrainMap* map) const;
+  Vector3 lift(const Vector3& plane_point, const TerrainMap* map, int leg) const;
 
   int legs_;
   FootholdParams params_;
