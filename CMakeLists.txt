@@ -43,11 +43,11 @@ endif()
 #  * tests/ and tests/bench get line tables only (-g1, see tests/CMakeLists.txt).
 #  * precompiled headers (GCC only: the sanitize and fuzz builds use clang) for the headers every
 #    TU of a target parses: Eigen for libstride (lib/CMakeLists.txt); CLI11, the tool skeleton,
-#    the FlatBuffers headers, Eigen and yaml-cpp for tools/ (tools/common/CMakeLists.txt);
-#    GoogleTest and Eigen for the tests but the malloc-guard ones (tests/CMakeLists.txt).
+#    the FlatBuffers headers, Eigen and yaml-cpp for tools/ (tools/common/CMakeLists.txt). Not
+#    for the tests (see tests/CMakeLists.txt).
 add_compile_options(
   $<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU>,$<CONFIG:RelWithDebInfo>>:-fno-var-tracking-assignments>)
-option(STRIDE_PCH "Precompiled headers for libstride, the tools and the tests (GCC)" ON)
+option(STRIDE_PCH "Precompiled headers for libstride and the tools (GCC)" ON)
 set(STRIDE_USE_PCH OFF)
 if(STRIDE_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT STRIDE_SANITIZE AND NOT STRIDE_FUZZ)
   set(STRIDE_USE_PCH ON)

@@ -10,26 +10,10 @@ include(GoogleTest)
 # with -g for that). lib/ and tools/ keep full -g.
 add_compile_options($<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>,$<CONFIG:RelWithDebInfo>>:-g1>)
 
-# GoogleTest and Eigen, precompiled once (in stride_test_pch, with the flags of a test target)
-# and reused by every test target: ~1.5 s less per test TU. Not for the malloc-guard tests (a
-# target or source named *alloc*): they #undef NDEBUG / define EIGEN_RUNTIME_NO_MALLOC before
-# including Eigen, which a forced-in Eigen would silently defeat. Targets that link PCL get -fPIC
-# from its Qt dependency, which GCC won't mix with a non-PIC PCH: they precompile their own.
-# With the PCH, GCC 12 no longer treats std::string's inlined code as system-header code and
-# reports its known false positive -Warray-bounds in char_traits::copy (operator+ on strings,
-# 27 sites in 18 test TUs, none in our code): -Wno-array-bounds for the test TUs that use it.
-set(stride_test_pch_headers <gmock/gmock.h> <gtest/gtest.h> <Eigen/Dense> <vector> <string>
-    <cmath> <random> <memory> <algorithm> <sstream> <fstream>)
-if(STRIDE_USE_PCH)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stride_test_pch.cpp
-    "// Host of the tests' precompiled header (tests/CMakeLists.txt).\n")
-  add_library(stride_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/stride_test_pch.cpp)
-  target_link_libraries(stride_test_pch PRIVATE stride GTest::gtest GTest::gmock)
-  target_compile_definitions(stride_test_pch PRIVATE
-    STRIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  target_compile_options(stride_test_pch PRIVATE -Wno-array-bounds)
-  target_precompile_headers(stride_test_pch PRIVATE ${stride_test_pch_headers})
-endif()
+# No precompiled header for the tests: with GoogleTest + Eigen precompiled (which saved ~1.5 s
+# per test TU), GCC 12 no longer treats std::string's inlined code as system-header code and
+# 18 test TUs fail on its known false positive -Warray-bounds in char_traits::copy
+# (operator+ on strings), which -Werror makes fatal.
 
 # stride_add_gtest(NAME <name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(stride_add_gtest)
@@ -38,20 +22,6 @@ function(stride_add_gtest)
   target_link_libraries(${T_NAME} PRIVATE stride GTest::gtest GTest::gmock GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${T_NAME} PRIVATE
     STRIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STRIDE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  if(STRIDE_USE_PCH AND NOT T_NAME MATCHES "alloc")
-    target_compile_options(${T_NAME} PRIVATE -Wno-array-bounds)
-    if(T_LIBS MATCHES "(^|;)(pcl_|stride_pcd)")
-      target_precompile_headers(${T_NAME} PRIVATE ${stride_test_pch_headers})
-    else()
-      target_precompile_headers(${T_NAME} REUSE_FROM stride_test_pch)
-    endif()
-    foreach(source IN LISTS T_SOURCES)
-      get_filename_component(source_name ${source} NAME)
-      if(source_name MATCHES "alloc")
-        set_source_files_properties(${source} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-      endif()
-    endforeach()
-  endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     PROPERTIES TIMEOUT 600)
