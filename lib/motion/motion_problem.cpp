@@ -364,6 +364,18 @@ void MotionProblem::buildRows() {
       rows_.push_back(r);
       ++n_zmp_;
     }
+    if (!input_.phases[p].polygon.empty() && config_.min_normal_force > 0.0) {
+      // Unilateral contact: the feet push, n^T F_c >= kappa m g. The ZMP rows are scaled by
+      // this force (smooth in alpha); without a floor on it a plan near free fall (z_ddot ~ -g)
+      // satisfies any ZMP row (in the lateral walk's two-foot phases the planned ZMP was up to
+      // a metre outside the support line).
+      InequalityRow r;
+      r.type = RowType::kNormalForce;
+      r.sample = j;
+      r.phase = p;
+      rows_.push_back(r);
+      ++n_linear_;
+    }
     const std::vector<StanceFoot>& stance = input_.phases[p].stance;
     if (config_.kinematics != KinematicConstraints::kNone && !stance.empty()) {
       const bool soft = kinematic_sample < config_.kinematic_soft_samples;
@@ -493,6 +505,18 @@ void MotionProblem::evaluateInequalities(const VectorX& x, VectorX& c, MatrixX* 
         value = zmpConstraint(ph.half_planes[r.item], ph.plane, states_[r.sample], L_dot_[r.sample],
                               model_.mass, J != nullptr ? &gr : nullptr);
         if (J != nullptr) chainRule(gr, r.sample, i, *J, nullptr);
+        break;
+      }
+      case RowType::kNormalForce: {
+        // n^T F_c / (m g) - kappa, F_c = m (p_ddot - g_W), g_W = (0, 0, -g).
+        const Vector3& n = phases_[r.phase].plane.normal;
+        const Vector3 p_ddot = states_[r.sample].acceleration.head<3>();
+        value = n.dot(p_ddot) / kGravity + n.z() - config_.min_normal_force;
+        if (J != nullptr) {
+          gr = SampleGradient{};
+          gr.d_acceleration.head<3>() = n / kGravity;
+          chainRule(gr, r.sample, i, *J, nullptr);
+        }
         break;
       }
       case RowType::kKinematicMin:

@@ -41,7 +41,7 @@ struct CoefficientMap {
   SplineCoefficients offset = SplineCoefficients::Zero();
 };
 
-enum class RowType { kFinalBox, kRegularizer, kZmp, kKinematicMin, kKinematicMax };
+enum class RowType { kFinalBox, kRegularizer, kZmp, kNormalForce, kKinematicMin, kKinematicMax };
 
 struct InequalityRow {
   RowType type = RowType::kZmp;

@@ -2,12 +2,14 @@
 // states) against NLopt's SLSQP (coefficients with explicit equalities) on every gait; the ZMP of
 // a static walk checked densely against each support polygon; leg extension over a 14 cm step
 // with and without kinematic constraints; junction continuity of the returned splines; warm
-// starts against cold starts.
+// starts against cold starts; the normal-force floor against the free fall it rules out.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "gait_fixtures.hpp"
+#include "stride/motion/horizon.hpp"
 #include "stride/motion/motion_planner.hpp"
 
 namespace stride::motion {
@@ -170,6 +172,41 @@ TEST(MotionPlanner, SoftenedFirstSamplesLetThePlanStartAtAnOverextendedState) {
   // Later in the plan the limits hold again.
   const MotionState late = a.trajectory.evaluate(s.input.time + 0.5);
   EXPECT_LT(late.position(kZ), s.input.zeta(kZ) - 0.03);
+}
+
+TEST(MotionPlanner, StanceFeetPushAtLeastKappaTimesTheWeight) {
+  // A trot started with a 0.6 m/s sideways velocity: keeping the ZMP on the diagonal support
+  // lines is cheapest by unloading the feet, since the ZMP rows scale with the normal force.
+  // Without a floor on that force the plan accelerates the CoM down at g (no contact force at
+  // all); with kappa = 0.5, at every constraint sample (every sample here:
+  // a trot has no flight) z_ddot >= -(1 - kappa) g on flat ground. Between samples the rows do
+  // not reach; the samples are the planner's own (sampleHorizon over the returned segments).
+  const test::GaitSpec gait = test::trot();
+  test::Scenario s = test::makeScenario(gait);
+  s.input.zeta_dot(kY) += 0.6;
+  MotionConfig config = test::configFor(gait);
+  const auto lowestSampledZAcceleration = [&](double kappa) {
+    config.min_normal_force = kappa;
+    MotionPlanner planner(s.robot.model, config);
+    const MotionResult r = planner.plan(s.input);
+    EXPECT_EQ(r.solve.status, SolveStatus::kOptimal) << "kappa " << kappa;
+    std::vector<Segment> segments;
+    for (const QuinticSegment& q : r.trajectory.segments()) {
+      segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
+    }
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Sample& sample : sampleHorizon(segments, config.sample_interval)) {
+      const double t = r.trajectory.startTime() + sample.t;
+      lowest = std::min(lowest, r.trajectory.evaluate(t).acceleration(kZ));
+    }
+    return lowest;
+  };
+  const double with_floor = lowestSampledZAcceleration(0.5);
+  const double without = lowestSampledZAcceleration(0.0);
+  std::printf("lowest planned z acceleration at the samples: kappa 0.5 %.2f, kappa 0 %.2f m/s^2\n",
+              with_floor, without);
+  EXPECT_GE(with_floor, -0.5 * kGravity - 1e-6);
+  EXPECT_LT(without, -0.5 * kGravity - 1.0);  // the floor binds, by far
 }
 
 TEST(MotionPlanner, ReturnedSplinesAreC2AndBallisticInFlight) {

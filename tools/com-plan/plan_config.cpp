@@ -72,6 +72,7 @@ void readConfig(const std::string& path, PlanSettings& settings) {
   nonNegative(constraints, "regularizer_slack_linear", c.regularizer_slack_linear);
   nonNegative(constraints, "regularizer_slack_quadratic", c.regularizer_slack_quadratic);
   nonNegative(constraints, "zmp_margin", c.zmp_margin);
+  nonNegative(constraints, "min_normal_force", c.min_normal_force);
   nonNegative(constraints, "zmp_sample_margin", c.zmp_sample_margin);
   positive(constraints, "zmp_soft_weight", c.zmp_soft_weight);
   constraints.read("kinematic_soft_samples", c.kinematic_soft_samples);

@@ -7,7 +7,8 @@
 //                 initial_blend, final: ..., regularizer: ...}
 //   constraints: {final_box: DOFS, regularizer_slack_linear, regularizer_slack_quadratic,
 //                 zmp_margin, zmp_sample_margin, zmp_soft_weight, kinematic_soft_samples,
-//                 kinematic_soft_weight, kinematic_margin, kinematic_gradient_weight: DOFS}
+//                 kinematic_soft_weight, kinematic_margin, kinematic_gradient_weight: DOFS,
+//                 min_normal_force}
 //   torso:       {filter_time_constant, pitch_scale, nominal_height}
 //   solver:      {warm_start, max_iterations, time_limit, tolerance, feasibility_tolerance,
 //                 slsqp_coefficient_space, slsqp_max_evaluations, slsqp_tolerance}
