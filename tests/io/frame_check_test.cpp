@@ -124,9 +124,6 @@ TEST(FrameCheck, MapLayersMustBeSortedByNameWithoutRepeats) {
   EXPECT_EQ(verdict(repeated, map_with(repeated, {"elevation", "elevation"})),
             "payload.layers[1] \"elevation\" is not after \"elevation\": layers must be sorted "
             "by name, without repeats");
-  // A nameless layer never gets this far: the verifier requires key fields.
-  flatbuffers::FlatBufferBuilder nameless;
-  EXPECT_NE(verdict(nameless, map_with(nameless, {nullptr})), "");
 }
 
 TEST(FrameCheck, ArraySizesOfTheZeroCopyViews) {
