@@ -6,6 +6,7 @@
 #include <string>
 
 #include "stride/common/grid_view.hpp"
+#include "stride/io/eigen_view.hpp"
 #include "stride/robot/configuration.hpp"
 #include "stride/wbc/robot_input.hpp"
 #include "stride/wbc/terrain_normal.hpp"
@@ -57,16 +58,6 @@ void horner(const double* c, int degree, double tau, double& v, double& d1, doub
     d1 = d1 * tau + v;
     v = v * tau + c[j];
   }
-}
-
-// A linear scan, not LookupByKey: that needs the layers sorted by name, which a producer may not
-// have done (there are a dozen layers at most).
-const fb::MapLayer* findLayer(const fb::ElevationMap& map, const char* name) {
-  if (map.layers() == nullptr) return nullptr;
-  for (const fb::MapLayer* layer : *map.layers()) {
-    if (layer->name() != nullptr && layer->name()->str() == name) return layer;
-  }
-  return nullptr;
 }
 
 }  // namespace
@@ -168,17 +159,9 @@ void StreamInput::checkSchedule(const io::Frame& f) const {
 }
 
 void StreamInput::checkMap(const io::Frame& f) const {
+  // Layer sizes (nx * ny values each) and name order are the reader's checks (checkFrame).
   const fb::ElevationMap* m = f.payload<fb::ElevationMap>();
-  const std::size_t cells = static_cast<std::size_t>(m->nx()) * m->ny();
-  for (const char* name : {"normal_x", "normal_y", "normal_z"}) {
-    const fb::MapLayer* layer = findLayer(*m, name);
-    if (layer != nullptr && sizeOf(layer->data()) != cells) {
-      malformed(f, std::string("ElevationMap layer ") + name + " has " +
-                       std::to_string(sizeOf(layer->data())) +
-                       " cells, nx * ny = " + std::to_string(cells));
-    }
-  }
-  if (findLayer(*m, "normal_x") != nullptr && !(m->resolution() > 0.0))
+  if (io::findLayer(*m, "normal_x") != nullptr && !(m->resolution() > 0.0))
     malformed(f, "ElevationMap with resolution <= 0");
 }
 
@@ -280,10 +263,12 @@ void StreamInput::build(const tool::Tick& tick, wbc::WbcInput& in) {
   // the plane through the feet).
   in.normal_w_foot.setConstant(std::numeric_limits<double>::quiet_NaN());
   if (const fb::ElevationMap* map = tick.latest<fb::ElevationMap>()) {
-    const fb::MapLayer* nx = findLayer(*map, "normal_x");
-    const fb::MapLayer* ny = findLayer(*map, "normal_y");
-    const fb::MapLayer* nz = findLayer(*map, "normal_z");
-    if (nx != nullptr && ny != nullptr && nz != nullptr) {
+    const fb::MapLayer* nx = io::findLayer(*map, "normal_x");
+    const fb::MapLayer* ny = io::findLayer(*map, "normal_y");
+    const fb::MapLayer* nz = io::findLayer(*map, "normal_z");
+    // A map without cells may leave the layers' data out.
+    if (nx != nullptr && ny != nullptr && nz != nullptr && nx->data() != nullptr &&
+        ny->data() != nullptr && nz->data() != nullptr) {
       GridGeometry g;
       g.resolution = map->resolution();
       g.nx = static_cast<int>(map->nx());
