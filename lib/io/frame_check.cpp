@@ -272,8 +272,9 @@ std::string checkArraySizes(const fb::Frame& frame) {
     const std::uint64_t cells = std::uint64_t{map->nx()} * map->ny();
     if (map->layers() != nullptr) {
       for (uoffset_t i = 0; i < map->layers()->size(); ++i) {
-        // The schema keys layers by name and readers find one by binary search, so an unsorted
-        // (or duplicated) list would make a present layer look missing: reject it here.
+        // The schema keys layers by name: a reader may binary-search them (FlatBuffers'
+        // LookupByKey), to which an unsorted or repeated list hides a layer that is there, and
+        // the JSON parser re-sorts them, so such a map would not survive a round trip.
         const auto* name = map->layers()->Get(i)->name();
         if (name == nullptr) return "payload.layers[" + std::to_string(i) + "] has no name";
         if (i > 0) {

@@ -104,8 +104,9 @@ TEST(FrameCheck, MapLayersMayHoldNaNButPointsMayNot) {
             "Infinity at payload.points[1801], a field that must be finite");
 }
 
-// The schema keys layers by name and layerView() binary-searches them, so an unsorted list would
-// hide a layer that is there; the fuzzer found such a map passing the check.
+// The schema keys layers by name, so a reader may binary-search them and the JSON parser
+// re-sorts them: an unsorted list hides a layer from the one and changes in a round trip through
+// the other (the fuzzer found such a map passing the check).
 TEST(FrameCheck, MapLayersMustBeSortedByNameWithoutRepeats) {
   std::vector<float> data(6, 0.0f);
   const auto map_with = [&](flatbuffers::FlatBufferBuilder& fbb, std::vector<const char*> names) {

@@ -120,15 +120,10 @@ TEST(FramesBadInput, NaNInAForbiddenField) {
 }
 
 TEST(FramesBadInput, MapLayersOutOfNameOrder) {
-  // The fuzzer's find: layers not sorted by their key name (readers binary-search them).
+  // The fuzzer's find: layers not sorted by their key name (the schema keys them).
   const std::string path = std::string(STRIDE_SOURCE_DIR) + "/tests/io/corpus/bad_layer_order.strd";
   const ProcessResult r = frames({"cat", "--json", path});
-  EXPECT_EQ(r.status, 65) << r.err;
-  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
-  EXPECT_NE(r.err.find("frame 0 at byte 0: payload.layers[1] \"variance\" is not after "
-                       "\"zlevation\""),
-            std::string::npos)
-      << r.err;
+  expectMalformed(r, 0, 0, "payload.layers[1] \"variance\" is not after \"zlevation\"");
   EXPECT_EQ(r.out, "");
 }
 
