@@ -1,66 +1,65 @@
-# Closed-loop tests: simulate with the whole controller pipeline on short scenarios, checked on
-# frames report --json (no fall, hip-to-foot limits, distance, velocity tracking; never time).
-if(TARGET simulate AND TARGET wbc-step AND TARGET com-plan AND TARGET footholds AND TARGET frames)
-  set(tools $<TARGET_FILE_DIR:simulate>)
-  # flat trot at 0.3 m/s for 3.5 s (1.05 m commanded; the gait starts at the next cycle).
-  add_test(NAME stride_loop_flat_trot
+# Closed-loop tests: simulate with a controller pipeline on example scenarios, checked on
+# frames report --json (no fall, hip-to-foot limits, distance, velocity tracking, optionally the
+# scenario's success; never time). run_loop.cmake documents the checks.
+if(NOT (TARGET simulate AND TARGET map-fuse AND TARGET map-score AND TARGET wbc-step
+        AND TARGET com-plan AND TARGET footholds AND TARGET frames))
+  return()
+endif()
+set(tools $<TARGET_FILE_DIR:simulate>)
+set(full_pipeline
+    "${tools}/map-fuse | ${tools}/map-score | ${tools}/footholds | ${tools}/com-plan | ${tools}/wbc-step")
+
+# stride_add_loop_test(NAME SCENARIO CONTROLLER RECORD MIN_DISTANCE MAX_VEL_RMS TIMEOUT
+#                      [DURATION s] [REPEAT] [REQUIRE_SUCCESS])
+function(stride_add_loop_test)
+  cmake_parse_arguments(L "REPEAT;REQUIRE_SUCCESS"
+    "NAME;SCENARIO;CONTROLLER;RECORD;MIN_DISTANCE;MAX_VEL_RMS;TIMEOUT;DURATION" "" ${ARGN})
+  set(extra)
+  if(DEFINED L_DURATION)
+    list(APPEND extra -DDURATION=${L_DURATION})
+  endif()
+  if(L_REPEAT)
+    list(APPEND extra -DREPEAT=ON)
+  endif()
+  if(L_REQUIRE_SUCCESS)
+    list(APPEND extra -DREQUIRE_SUCCESS=ON)
+  endif()
+  add_test(NAME ${L_NAME}
     COMMAND ${CMAKE_COMMAND}
       -DSIMULATE=$<TARGET_FILE:simulate> -DFRAMES=$<TARGET_FILE:frames>
-      -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/flat-trot-short.yaml
-      "-DCONTROLLER=${tools}/footholds --no-terrain | ${tools}/com-plan | ${tools}/wbc-step"
-      -DRECORD=${CMAKE_CURRENT_BINARY_DIR}/flat-trot-short.strd
-      -DMIN_DISTANCE=0.6 -DMAX_VEL_RMS=0.15
+      -DSCENARIO=${L_SCENARIO} "-DCONTROLLER=${L_CONTROLLER}"
+      -DRECORD=${CMAKE_CURRENT_BINARY_DIR}/${L_RECORD}
+      -DMIN_DISTANCE=${L_MIN_DISTANCE} -DMAX_VEL_RMS=${L_MAX_VEL_RMS} ${extra}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
-  set_tests_properties(stride_loop_flat_trot PROPERTIES LABELS "loop" TIMEOUT 300)
-endif()
+  set_tests_properties(${L_NAME} PROPERTIES LABELS "loop" TIMEOUT ${L_TIMEOUT})
+endfunction()
+
+# Flat trot at 0.3 m/s for 3.5 s (1.05 m commanded; the gait starts at the next cycle), blind
+# footholds.
+stride_add_loop_test(NAME stride_loop_flat_trot
+  SCENARIO ${CMAKE_CURRENT_SOURCE_DIR}/flat-trot-short.yaml
+  CONTROLLER "${tools}/footholds --no-terrain | ${tools}/com-plan | ${tools}/wbc-step"
+  RECORD flat-trot-short.strd MIN_DISTANCE 0.6 MAX_VEL_RMS 0.15 TIMEOUT 300)
 
 # The whole perceptive pipeline (camera, map-fuse, map-score, terrain-aware footholds) on the
 # example flat trot for 2.5 s, twice: it stands, starts trotting without a fall, and the two
 # records are the same bytes (sensor noise and everything else seeded by the scenario).
-if(TARGET simulate AND TARGET map-fuse AND TARGET map-score AND TARGET wbc-step
-   AND TARGET com-plan AND TARGET footholds AND TARGET frames)
-  set(tools $<TARGET_FILE_DIR:simulate>)
-  add_test(NAME stride_loop_full_pipeline_deterministic
-    COMMAND ${CMAKE_COMMAND}
-      -DSIMULATE=$<TARGET_FILE:simulate> -DFRAMES=$<TARGET_FILE:frames>
-      -DSCENARIO=${CMAKE_SOURCE_DIR}/examples/scenarios/flat-trot.yaml -DDURATION=2.5
-      "-DCONTROLLER=${tools}/map-fuse | ${tools}/map-score | ${tools}/footholds | ${tools}/com-plan | ${tools}/wbc-step"
-      -DRECORD=${CMAKE_CURRENT_BINARY_DIR}/flat-trot-full.strd
-      -DMIN_DISTANCE=0.1 -DMAX_VEL_RMS=0.3 -DREPEAT=ON
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
-  set_tests_properties(stride_loop_full_pipeline_deterministic PROPERTIES LABELS "loop"
-    TIMEOUT 300)
-endif()
+stride_add_loop_test(NAME stride_loop_full_pipeline_deterministic
+  SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/flat-trot.yaml DURATION 2.5
+  CONTROLLER "${full_pipeline}" RECORD flat-trot-full.strd
+  MIN_DISTANCE 0.1 MAX_VEL_RMS 0.3 REPEAT TIMEOUT 300)
 
 # The thesis' trot over the 14 cm step (Fig. 6.1, 6.3), up and back down, the whole scenario
 # (16 s) with the whole perceptive pipeline: the goal beyond the step is reached without a
 # fall and every stance leg stays within the hip-to-foot limits.
-if(TARGET simulate AND TARGET map-fuse AND TARGET map-score AND TARGET wbc-step
-   AND TARGET com-plan AND TARGET footholds AND TARGET frames)
-  set(tools $<TARGET_FILE_DIR:simulate>)
-  add_test(NAME stride_loop_step_14cm
-    COMMAND ${CMAKE_COMMAND}
-      -DSIMULATE=$<TARGET_FILE:simulate> -DFRAMES=$<TARGET_FILE:frames>
-      -DSCENARIO=${CMAKE_SOURCE_DIR}/examples/scenarios/step-14cm.yaml
-      "-DCONTROLLER=${tools}/map-fuse | ${tools}/map-score | ${tools}/footholds | ${tools}/com-plan | ${tools}/wbc-step"
-      -DRECORD=${CMAKE_CURRENT_BINARY_DIR}/step-14cm.strd
-      -DMIN_DISTANCE=3.0 -DMAX_VEL_RMS=0.15 -DREQUIRE_SUCCESS=ON
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
-  set_tests_properties(stride_loop_step_14cm PROPERTIES LABELS "loop" TIMEOUT 600)
-endif()
+stride_add_loop_test(NAME stride_loop_step_14cm
+  SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/step-14cm.yaml
+  CONTROLLER "${full_pipeline}" RECORD step-14cm.strd
+  MIN_DISTANCE 3.0 MAX_VEL_RMS 0.15 REQUIRE_SUCCESS TIMEOUT 600)
 
 # The thesis' static walk over a slanted step (Fig. 6.2), the whole scenario (24 s), the whole
 # perceptive pipeline: goal reached, no fall, hip-to-foot limits kept.
-if(TARGET simulate AND TARGET map-fuse AND TARGET map-score AND TARGET wbc-step
-   AND TARGET com-plan AND TARGET footholds AND TARGET frames)
-  set(tools $<TARGET_FILE_DIR:simulate>)
-  add_test(NAME stride_loop_slanted_step
-    COMMAND ${CMAKE_COMMAND}
-      -DSIMULATE=$<TARGET_FILE:simulate> -DFRAMES=$<TARGET_FILE:frames>
-      -DSCENARIO=${CMAKE_SOURCE_DIR}/examples/scenarios/slanted-step.yaml
-      "-DCONTROLLER=${tools}/map-fuse | ${tools}/map-score | ${tools}/footholds | ${tools}/com-plan | ${tools}/wbc-step"
-      -DRECORD=${CMAKE_CURRENT_BINARY_DIR}/slanted-step.strd
-      -DMIN_DISTANCE=1.8 -DMAX_VEL_RMS=0.1 -DREQUIRE_SUCCESS=ON
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
-  set_tests_properties(stride_loop_slanted_step PROPERTIES LABELS "loop" TIMEOUT 600)
-endif()
+stride_add_loop_test(NAME stride_loop_slanted_step
+  SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/slanted-step.yaml
+  CONTROLLER "${full_pipeline}" RECORD slanted-step.strd
+  MIN_DISTANCE 1.8 MAX_VEL_RMS 0.1 REQUIRE_SUCCESS TIMEOUT 600)
