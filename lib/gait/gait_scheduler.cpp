@@ -243,7 +243,9 @@ const ContactSchedule& GaitScheduler::update(double now) {
         next_liftoff = a;
       }
       if (a < end) {
-        if (a > cursor) out.contacts.push_back(Interval{cursor, a});
+        // A stance ending within kTimeEps of now has ended (the leg is in the air, see
+        // inContact): no sliver interval for it.
+        if (a - cursor > kTimeEps) out.contacts.push_back(Interval{cursor, a});
         cursor = std::max(cursor, b);
         if (count < capacity) {
           if (a > at) events_.push_back(a);
@@ -255,11 +257,12 @@ const ContactSchedule& GaitScheduler::update(double now) {
       }
       return a < end || std::isnan(next_liftoff);
     });
-    if (cursor < end) out.contacts.push_back(Interval{cursor, end});
+    if (end - cursor > kTimeEps) out.contacts.push_back(Interval{cursor, end});
 
     if (current.valid()) {
       out.contact = false;
-      out.phase = (now - current.liftoff) / current.duration();
+      // A lift-off up to kTimeEps after now has happened: phase 0, not a rounding below it.
+      out.phase = std::clamp((now - current.liftoff) / current.duration(), 0.0, 1.0);
     } else {
       out.contact = true;
       double stance_start = previous_touchdown;

@@ -6,6 +6,7 @@
 #include "stride/gait/gait_scheduler.hpp"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -271,6 +272,37 @@ TEST(GaitScheduler, StancePhaseAndTouchdownCounts) {
   EXPECT_NEAR(schedule.legs[0].contacts[0].end, 0.8, 1e-12);
   EXPECT_NEAR(schedule.legs[0].contacts[1].start, 1.2, 1e-12);
   EXPECT_NEAR(schedule.legs[0].contacts[1].end, 1.4, 1e-12);
+}
+
+TEST(GaitScheduler, ATickOnAPhaseBoundaryListsNoStanceThatHasEnded) {
+  // A tick whose stamp (seq / rate) and a lift-off time (S + (k + lo) T) are the same instant
+  // computed two ways may differ by an ulp: at 1720 / 400 = 4.3 the trot started at 1.5 lifts RF
+  // and LH off at 1.5 + 3.5 * 0.8 = 4.300000000000001. The leg is already in the air then
+  // (inContact counts events within 1e-9 as happened), so its stance must not be listed as a
+  // sliver [4.3, 4.300000000000001): consumers count a leg's stances from its intervals (com-plan
+  // took the next stance for the one after, a whole stride ahead) and its phase must not be
+  // negative.
+  GaitScheduler scheduler(test::loadShippedGaits(), "trot", 1.5, 1.0);
+  int boundaries = 0;
+  for (int seq = 600; seq <= 4000; ++seq) {
+    const double now = seq / 400.0;
+    const ContactSchedule& schedule = scheduler.update(now);
+    for (int leg = 0; leg < 4; ++leg) {
+      SCOPED_TRACE("leg " + std::to_string(leg) + " now " + std::to_string(now));
+      const LegSchedule& out = schedule.legs[leg];
+      EXPECT_EQ(out.contact, scheduler.inContact(leg, now));
+      EXPECT_GE(out.phase, 0.0);
+      EXPECT_LE(out.phase, 1.0);
+      for (const Interval& interval : out.contacts) {
+        EXPECT_GT(interval.end - interval.start, 1e-9);
+      }
+      if (!out.contact && !out.contacts.empty()) {
+        EXPECT_GT(out.contacts.front().start, now + 1e-9);
+      }
+      if (!out.contact && out.phase < 1e-6) ++boundaries;
+    }
+  }
+  EXPECT_GT(boundaries, 0);  // the loop did hit lift-offs on a tick
 }
 
 }  // namespace
