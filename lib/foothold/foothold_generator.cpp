@@ -80,6 +80,8 @@ FootholdGenerator::FootholdGenerator(int legs, const FootholdParams& params)
   p_b_hip_ = Matrix3X::Zero(3, legs);
   previous_ = Matrix3X::Zero(3, legs);
   corrected_p_ = Eigen::Matrix2Xd::Zero(2, legs);
+  swing_side_ = Eigen::ArrayXi::Constant(legs, -1);
+  swing_edge_ = Eigen::Matrix2Xd::Zero(2, legs);
   result_.solve.variables = qp_.variableCount();
 }
 
@@ -120,6 +122,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   // Last stance positions: the plane is fitted through them (3.1), edges are searched from them.
   for (int i = 0; i < legs_; ++i) {
     if (!has_stance_ || input.contact(i)) last_stance_.col(i) = input.p_w_foot.col(i);
+    if (input.contact(i)) swing_side_(i) = -1;  // the next swing chooses its side afresh
   }
   has_stance_ = true;
 
@@ -211,19 +214,37 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
         // when r_Des lies past the edge and only the far side is in reach.
         bool step_over =
             past_edge && far_ok && (edge.edge_distance <= params_.critical_distance || !near_ok);
+        // Eq. 3.4-3.5, and the side of the unsafe run the foothold is kept on.
+        const Position pulled_back =
+            avoidEdge(target, edge.edge, r_hat, params_.edge_sigma, params_.edge_weight);
+        bool far_side = step_over ||
+                        (far_ok && (pulled_back - start).dot(r_hat) >= edge.exit_distance) ||
+                        !near_ok;
+        // A foot in the air lands on the side of the edge it chose first in this swing, while
+        // that side stays in reach. The choice rests on r_Des, which moves with the velocity
+        // error (Eq. 3.2): on stairs it flipped between two treads every few ticks, and a switch
+        // late in the swing left the foot on the edge or against the riser.
+        if (!input.contact(i)) {
+          const bool same_edge =
+              swing_side_(i) >= 0 && (edge.edge - swing_edge_.col(i)).norm() <= params_.edge_weight;
+          if (!same_edge) {
+            swing_side_(i) = far_side ? 1 : 0;
+            swing_edge_.col(i) = edge.edge;
+          } else if (swing_side_(i) == 1 && !far_side && far_ok) {
+            step_over = far_side = true;
+          } else if (swing_side_(i) == 0 && far_side && near_ok) {
+            step_over = far_side = false;
+          }
+        }
         Position corr_w;
-        bool far_side;
         if (step_over) {
           // Eq. 3.6, from the far end of the unsafe run; a target already more than w beyond
           // it is left where it is (the step-over only ever moves a foothold forward).
           corr_w = stepOverEdge(
               edge.exit, r_hat,
               std::max(params_.edge_weight, edge.target_distance - edge.exit_distance));
-          far_side = true;
         } else {
-          // Eq. 3.4-3.5
-          corr_w = avoidEdge(target, edge.edge, r_hat, params_.edge_sigma, params_.edge_weight);
-          far_side = (far_ok && (corr_w - start).dot(r_hat) >= edge.exit_distance) || !near_ok;
+          corr_w = pulled_back;
         }
         leg.step_over = step_over;
         // Safety half-plane n . (xy_w - p_edge) >= margin, as a row over xi (P):

@@ -17,7 +17,9 @@
 // - the QP gets one safety half-plane per leg with an edge: the optimized foothold stays at
 //   least the safety margin on the side of the edge the corrected foothold is on (the side is
 //   dropped when the reach polygon cannot get there). Should the QP still be infeasible, it is
-//   solved without them and says so.
+//   solved without them and says so;
+// - a foot in the air keeps the side of an edge it chose first in the swing (step over or
+//   not) while that side is in reach.
 #include <limits>
 #include <vector>
 
@@ -150,6 +152,7 @@ class FootholdGenerator {
   void reset() {
     has_previous_ = false;
     has_stance_ = false;
+    swing_side_.setConstant(-1);
   }
 
  private:
@@ -164,6 +167,10 @@ class FootholdGenerator {
   Matrix3X p_b_hip_;   // hips in the base frame, the nominal footprint for the heading
   Matrix3X previous_;  // previous optimized footholds (W, on the plane of their tick)
   Eigen::Matrix2Xd corrected_p_;
+  // Per leg in the air: the side of the edge its foothold keeps (-1 none yet, 0 near, 1 far,
+  // i.e. stepped over) and that edge's point (W x, y), so the swing does not switch sides.
+  Eigen::ArrayXi swing_side_;
+  Eigen::Matrix2Xd swing_edge_;
   bool has_stance_ = false;
   bool has_previous_ = false;
 };

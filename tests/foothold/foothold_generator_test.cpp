@@ -297,6 +297,47 @@ TEST_F(UnsafeStrip, FootBeyondCriticalDistanceIsPulledBackByTheGaussian) {
   }
 }
 
+TEST_F(UnsafeStrip, AFootInTheAirKeepsTheSideOfTheEdgeItChose) {
+  // Front feet 6 cm before the strip. At 0.5 m/s r_Des (0.65) lies in the strip: step over
+  // (Eq. 3.6). At 0.1 m/s r_Des (0.57) lies before it: a standing foot is kept the margin before
+  // the strip. A foot already in the air that chose the far side lands there, and the next
+  // swing decides afresh.
+  const TerrainMap view = map_.view();
+  FootholdParams params;
+  params.reach_polygon = octagonReachPolygon(0.3);
+  auto input = [](double v, bool front_in_air) {
+    FootholdInput in = test::standingInput(0.25, 0.0, 0.0, 0.4, Vector3(-0.01, 0.0, 0.0));
+    in.command << v, 0.0, 0.0;
+    in.v_w_base << v, 0.0, 0.0;
+    in.contact(0) = in.contact(1) = !front_in_air;
+    return in;
+  };
+  const double near_limit = kFrom - params.safety_margin, far_limit = kTo + params.safety_margin;
+
+  FootholdGenerator standing(4, params);
+  standing.compute(input(0.5, false), &view);
+  const FootholdResult& fresh = standing.compute(input(0.1, false), &view);
+  for (int i : {0, 1}) {
+    EXPECT_FALSE(std::isnan(fresh.legs[i].edge.x())) << "leg " << i;
+    EXPECT_FALSE(fresh.legs[i].step_over) << "leg " << i;
+    EXPECT_LE(fresh.legs[i].optimized.x(), near_limit + 1e-9) << "leg " << i;
+  }
+
+  FootholdGenerator swinging(4, params);
+  const FootholdResult& first = swinging.compute(input(0.5, true), &view);
+  for (int i : {0, 1}) ASSERT_TRUE(first.legs[i].step_over) << "leg " << i;
+  const FootholdResult& later = swinging.compute(input(0.1, true), &view);
+  for (int i : {0, 1}) {
+    EXPECT_TRUE(later.legs[i].step_over) << "leg " << i;
+    EXPECT_GE(later.legs[i].optimized.x(), far_limit - 1e-9) << "leg " << i;
+  }
+  const FootholdResult& landed = swinging.compute(input(0.1, false), &view);
+  for (int i : {0, 1}) {
+    EXPECT_FALSE(landed.legs[i].step_over) << "leg " << i;
+    EXPECT_LE(landed.legs[i].optimized.x(), near_limit + 1e-9) << "leg " << i;
+  }
+}
+
 TEST_F(UnsafeStrip, BaselineIgnoresTheTerrain) {
   const TerrainMap view = map_.view();
   FootholdParams params;
