@@ -130,11 +130,12 @@ struct MotionConfig {
   double zmp_soft_weight = 1e4;    // line and point support (4.2.5)
   int kinematic_soft_samples = 2;  // first samples with softened limits (4.3.3)
   // Extra inward margins at the samples, so that the limits also hold between samples.
-  // m: [d_min + m, d_max - m] at the samples. 15 mm, not the 3 mm that only covers the
+  // m: [d_min + m, d_max - m] at the samples. 20 mm, not the 3 mm that only covers the
   // stretch between samples: in the closed loop the tracked leg overshoots the plan by up to
-  // 1 cm where a front foot reaches down from the 14 cm step (3 mm: 0.584-0.590 m against a
-  // 0.58 m limit on all 10 seeds; 15 mm: at most 0.5797 m).
-  double kinematic_margin = 0.015;
+  // 1.6 cm where a front foot reaches down from the 14 cm step (3 mm: 0.584-0.590 m against a
+  // 0.58 m limit on all 10 seeds; 15 mm: at most 0.5797 m, and 0.581 m on seed 10 once the
+  // plans at phase-boundary ticks stopped lurching; 20 mm: at most 0.5767 m).
+  double kinematic_margin = 0.02;
   double zmp_sample_margin = 0.001;     // m, added to zmp_margin at the samples
   double kinematic_soft_weight = 10.0;  // m^-4: small, the plan may start where the robot is
   Vector6 kinematic_gradient_weight = Vector6::Ones();  // selective weighting (4.3.2)
