@@ -46,7 +46,11 @@ double planePitchAlongHeading(const TerrainPlane& plane, double heading);
 
 struct TorsoControlConfig {
   double filter_time_constant = 0.2;  // s, first-order low-pass on (a, b, d); 0 = no filter
-  double pitch_scale = 1.0;           // lambda in [0, 1] (4.1.2)
+  // lambda (4.1.2): the thesis takes it in [0, 1/2]; 1 (the plane's full pitch) held the torso
+  // at the stairs' 0.38 rad and left the hind legs at their limit (stairs seed 1 fell; at 0.5 it
+  // climbs, and the 14 cm step's vel_rms drops from 0.102-0.131 to 0.099-0.118 m/s). Values up to 1
+  // are accepted.
+  double pitch_scale = 0.5;
   double nominal_height = 0.45;       // m, CoM height above the plane
 };
 
