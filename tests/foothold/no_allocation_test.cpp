@@ -1,77 +1,23 @@
 // Per-tick paths allocate nothing after start-up: the whole footholds stage (schedule with a
 // gait switch, footholds with terrain, support polygons, swing trajectories) runs 600 ticks
-// with every heap allocation counted (malloc interposed for the process, so allocations inside
-// libstride and lib/qp count too) and with Eigen's malloc guard on in this translation unit.
-#undef NDEBUG
-#define EIGEN_RUNTIME_NO_MALLOC
-#include <Eigen/Core>
-
-#include <atomic>
-#include <cstdlib>
+// with every heap allocation of the process counted (tests/support/allocation_counter.hpp), so
+// allocations inside libstride and lib/qp count too.
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "foothold_test_util.hpp"
 #include "stride/foothold/foothold_planner.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define STRIDE_COUNT_MALLOC 0
-#else
-#define STRIDE_COUNT_MALLOC 1
-#endif
-
-#if STRIDE_COUNT_MALLOC
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// glibc's own entry points; interposing malloc, calloc, realloc and the aligned variants in the
-// executable routes every allocation of the process (libstdc++'s operator new included)
-// through these counters.
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-
-void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_realloc(pointer, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  *out = __libc_memalign(alignment, size);
-  return *out ? 0 : 12;  // ENOMEM
-}
-}
-#endif
 
 namespace stride::foothold {
 namespace {
 
 TEST(NoAllocation, FootholdsStagePerTick) {
-#if !STRIDE_COUNT_MALLOC
-  GTEST_SKIP() << "malloc is interposed by the sanitizer";
-#else
+  if (!stride::test::allocationCountingAvailable()) {
+    GTEST_SKIP() << "a sanitizer interposes malloc";
+  }
   std::vector<gait::GaitPattern> gaits;
   for (const char* name : {"stand", "trot", "flying_trot", "static_walk"}) {
     std::ifstream file(std::string(STRIDE_SOURCE_DIR) + "/examples/gaits/" + name + ".yaml");
@@ -104,9 +50,7 @@ TEST(NoAllocation, FootholdsStagePerTick) {
   planner.tick(in, &view);                  // start-up tick
   planner.requestGait("flying_trot", 0.0);  // switches inside the counted ticks
 
-  g_allocations = 0;
-  Eigen::internal::set_is_malloc_allowed(false);
-  g_counting = true;
+  stride::test::CountAllocations count;
   for (int k = 1; k <= 600; ++k) {
     const double t = 0.005 * k;
     fill(t);
@@ -115,12 +59,9 @@ TEST(NoAllocation, FootholdsStagePerTick) {
       feet.col(planner.swing(s).leg) = planner.swing(s).position(t + 0.005);
     }
   }
-  g_counting = false;
-  Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(count.stop(), 0);
   EXPECT_EQ(planner.schedule().gait, "flying_trot");
   EXPECT_GT(planner.swingCount() + planner.support().count(), 0);
-#endif
 }
 
 }  // namespace

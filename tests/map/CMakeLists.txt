@@ -14,7 +14,6 @@ stride_add_gtest(NAME stride_test_map
           ${map_robot_tests}
   LIBS stride_pcd pcl_common pcl_io pcl_features pcl_search pcl_kdtree opencv_core opencv_imgproc
        opencv_photo opencv_imgcodecs)
-# Its own binary: it interposes malloc for the whole process (so not under ASan, which does too).
-if(NOT STRIDE_SANITIZE)
-  stride_add_gtest(NAME stride_test_map_alloc SOURCES elevation_fusion_alloc_test.cpp)
-endif()
+# Its own binary: the allocation counter interposes malloc for the whole process.
+stride_add_gtest(NAME stride_test_map_alloc SOURCES elevation_fusion_alloc_test.cpp
+  LIBS stride_test_allocation_counter)

@@ -1,49 +1,29 @@
 // Fusing a cloud, exporting the layers and self-filtering a cloud allocate nothing once the map
-// and the filter exist: malloc itself is
-// interposed (forwarding to glibc's __libc_malloc) and counted while fuse/exportLayer run, which
-// catches operator new, std containers and Eigen's heap in every library of the process.
-#include <atomic>
-#include <cstdlib>
+// and the filter exist: every heap allocation of the process is counted while fuse/exportLayer
+// and the filter run (tests/support/allocation_counter.hpp).
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "stride/map/elevation_fusion.hpp"
 #include "stride/map/robot_self_filter.hpp"
-
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* __libc_calloc(std::size_t n, std::size_t size);
-extern "C" void* __libc_realloc(void* p, std::size_t size);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_realloc(p, size);
-}
 
 namespace stride::map {
 namespace {
 
+using stride::test::allocationCountingAvailable;
+using stride::test::CountAllocations;
+
 TEST(ElevationFusionAllocation, FuseAndExportAllocateNothing) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   // The counter sees allocations inside libstride: building a map allocates its layers.
-  g_allocations = 0;
-  g_counting = true;
-  { const ElevationMap probe(MapConfig{}); }
-  g_counting = false;
-  ASSERT_GE(g_allocations.load(), 4);
+  {
+    CountAllocations count;
+    { const ElevationMap probe(MapConfig{}); }
+    ASSERT_GE(count.stop(), 4);
+  }
 
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -58,8 +38,7 @@ TEST(ElevationFusionAllocation, FuseAndExportAllocateNothing) {
   const ElevationFusion fusion;
   Layer out(map.nx(), map.ny());
 
-  g_allocations = 0;
-  g_counting = true;
+  CountAllocations count;
   for (int k = 0; k < 5; ++k) {
     map.moveTo(Position(0.01 * k, 0.0));
     fusion.fuse(map, cloud, w_T_s, SensorNoiseModel{}, &pose_cov, 0.05 * k);
@@ -68,11 +47,11 @@ TEST(ElevationFusionAllocation, FuseAndExportAllocateNothing) {
       fusion.exportLayer(map, l, 0.05 * k, out.data());
     }
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(count.stop(), 0);
 }
 
 TEST(RobotSelfFilterAllocation, FilterAllocatesNothingAfterReserve) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   std::vector<robot::CollisionShape> shapes(17);
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     shapes[i].type = static_cast<robot::ShapeType>(i % 3);
@@ -88,14 +67,12 @@ TEST(RobotSelfFilterAllocation, FilterAllocatesNothingAfterReserve) {
   Eigen::Matrix3Xf cloud(3, 20000);
   for (Eigen::Index i = 0; i < cloud.cols(); ++i) cloud.col(i) << u(rng), u(rng), u(rng);
 
-  g_allocations = 0;
-  g_counting = true;
+  CountAllocations count;
   Eigen::Index kept = 0;
   for (int k = 0; k < 5; ++k) {
     kept += filter.filter(cloud.leftCols(20000 - k), Isometry3::Identity(), w_T_body).cols();
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(count.stop(), 0);
   EXPECT_GT(kept, 0);
   EXPECT_GT(filter.lastRemoved(), 0);
 }

@@ -6,4 +6,5 @@ stride_add_gtest(NAME stride_test_motion SOURCES
   motion_planner_test.cpp)
 
 # Per-tick allocations of MotionPlanner::plan, counted by a malloc interposed in its own binary.
-stride_add_gtest(NAME stride_test_motion_alloc SOURCES no_malloc_test.cpp)
+stride_add_gtest(NAME stride_test_motion_alloc SOURCES no_malloc_test.cpp
+  LIBS stride_test_allocation_counter)

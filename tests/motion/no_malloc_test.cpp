@@ -1,66 +1,23 @@
-// What per-tick planning allocates once the planner has seen a whole gait cycle: every
-// malloc/calloc/realloc of the process (libstride's Eigen and std containers included: an
-// executable's malloc interposes the shared library's) is counted while MotionPlanner::plan
-// runs the ticks of a second cycle at 50 Hz, for the paths the tool uses (SQP in 6 DoF with
-// full and 3 DoF without kinematic constraints, torso mode). Torso mode allocates nothing. The SQP allocates
-// nothing on a tick whose problem has the sizes of the one before (the same tick planned
-// again); when the sizes change (samples, rows and variables follow the horizon), Eigen's
-// dynamic matrices of the problem and the SQP (H, g, J, c, D, f, x) reallocate: that count is
-// printed and bounded, not zero. Reference: zero by construction if nothing allocates; the
-// first cycle (cold buffers) must allocate, which shows the hook counts. Its own binary, so no
-// other test runs with malloc interposed.
+// What per-tick planning allocates once the planner has seen a whole gait cycle: every heap
+// allocation of the process (libstride's Eigen and std containers included, see
+// tests/support/allocation_counter.hpp) is counted while MotionPlanner::plan runs the ticks of a
+// second cycle at 50 Hz, for the paths the tool uses (SQP in 6 DoF with full and 3 DoF without
+// kinematic constraints, torso mode). Torso mode allocates nothing. The SQP allocates nothing on a
+// tick whose problem has the sizes of the one before (the same tick planned again); when the sizes
+// change (samples, rows and variables follow the horizon), Eigen's dynamic matrices of the problem
+// and the SQP (H, g, J, c, D, f, x) reallocate: that count is printed and bounded, not zero.
+// Reference: zero by construction if nothing allocates; the first cycle (cold buffers) must
+// allocate, which shows the hook counts. Its own binary, so no other test runs with malloc
+// interposed.
 #include <gtest/gtest.h>
 
-#include <dlfcn.h>
-#include <execinfo.h>
-#include <unistd.h>
-
-#include <atomic>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "gait_fixtures.hpp"
 #include "stride/motion/motion_planner.hpp"
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_trace{false};
-
-void noteAllocation() {
-  if (!g_counting.load(std::memory_order_relaxed)) return;
-  ++g_allocations;
-  if (g_trace.load(std::memory_order_relaxed)) {
-    // Where it happens (STRIDE_TRACE_MALLOC=1): backtrace without allocating (warmed up below).
-    g_counting = false;
-    void* frames[12];
-    const int n = ::backtrace(frames, 12);
-    ::backtrace_symbols_fd(frames, n, 2);
-    ::write(2, "--\n", 3);
-    g_counting = true;
-  }
-}
-}  // namespace
-
-extern "C" void* malloc(std::size_t n) {
-  noteAllocation();
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  noteAllocation();
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  noteAllocation();
-  return __libc_realloc(p, n);
-}
 
 namespace stride::motion {
 namespace {
@@ -89,20 +46,14 @@ long allocationsPerCycle(const test::GaitSpec& gait, const Case& c, long* first_
   long counts[2] = {0, 0};
   *repeated = 0;
   for (int k = 0; k < 2 * per_cycle; ++k) {
-    long before = g_allocations.load();
-    g_counting = true;
-    const MotionResult& r = planner.plan(inputs[k]);
-    g_counting = false;
-    counts[k / per_cycle] += g_allocations.load() - before;
-    EXPECT_NE(r.solve.status, SolveStatus::kFailed) << c.name << " tick " << k;
+    SolveStatus status = SolveStatus::kFailed;
+    counts[k / per_cycle] +=
+        stride::test::allocationsDuring([&] { status = planner.plan(inputs[k]).solve.status; });
+    EXPECT_NE(status, SolveStatus::kFailed) << c.name << " tick " << k;
     if (k < per_cycle) continue;
     // The same tick again: the planner's state moved on, the problem's sizes did not.
     const MotionPlanner::State state = planner.state();
-    before = g_allocations.load();
-    g_counting = true;
-    planner.plan(inputs[k]);
-    g_counting = false;
-    *repeated += g_allocations.load() - before;
+    *repeated += stride::test::allocationsDuring([&] { planner.plan(inputs[k]); });
     planner.setState(state);
   }
   *first_cycle = counts[0];
@@ -110,11 +61,7 @@ long allocationsPerCycle(const test::GaitSpec& gait, const Case& c, long* first_
 }
 
 TEST(MotionPlannerNoMalloc, PlanAllocatesNothingUnlessTheProblemSizesChange) {
-  {
-    void* warm[2];
-    ::backtrace(warm, 2);  // loads libgcc's unwinder now, not inside the hook
-  }
-  g_trace = std::getenv("STRIDE_TRACE_MALLOC") != nullptr;
+  if (!stride::test::allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   const Case cases[] = {
       {"sqp 6 DoF full", PlanMode::kOptimization, DofSelection::kFull, KinematicConstraints::kFull},
       {"sqp 3 DoF none", PlanMode::kOptimization, DofSelection::kTranslation,

@@ -1,13 +1,6 @@
 // Proves that HessianFactor::compute and DenseQpSolver::solve allocate nothing after
-// construction, against Eigen's malloc guard: this binary compiles lib/qp's sources itself with
-// EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/qp/CMakeLists.txt), so any Eigen heap
-// allocation inside them aborts while set_is_malloc_allowed(false) is in force.
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "build this test with EIGEN_RUNTIME_NO_MALLOC (see tests/qp/CMakeLists.txt)"
-#endif
-#ifdef NDEBUG
-#error "build this test with assertions on (-UNDEBUG), or the malloc guard is silent"
-#endif
+// construction: every heap allocation of the process is counted while they run
+// (tests/support/allocation_counter.hpp), in libstride as it is built.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "kkt_check.hpp"
 #include "random_qp.hpp"
 #include "stride/qp/dense_qp_solver.hpp"
@@ -22,13 +16,9 @@
 namespace stride::qp {
 namespace {
 
+using stride::test::allocationCountingAvailable;
+using stride::test::CountAllocations;
 using testing::RandomQp;
-
-class NoMalloc {
- public:
-  NoMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~NoMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
-};
 
 RandomQp makeProblem(int n, int m_eq, int m_in, unsigned seed, bool planted) {
   std::mt19937 rng(seed);
@@ -40,28 +30,23 @@ RandomQp makeProblem(int n, int m_eq, int m_in, unsigned seed, bool planted) {
   return testing::makeRandomQp(rng, o);
 }
 
-TEST(DenseQpSolverNoMalloc, GuardIsLiveInTestAndLibraryCode) {
-  // The guard must be able to fail: an allocation in this file and one inside lib/qp's
-  // compiled code (a constructor sizing its workspace) both abort under it.
-  ::testing::FLAGS_gtest_death_test_style = "threadsafe";
-  EXPECT_DEATH(
-      {
-        NoMalloc guard;
-        Eigen::VectorXd v(16);
-        v.setZero();
-      },
-      "heap allocation is forbidden");
-  EXPECT_DEATH(
-      {
-        NoMalloc guard;
-        DenseQpSolver solver(8, 0, 24);
-      },
-      "heap allocation is forbidden");
+TEST(DenseQpSolverNoMalloc, CounterSeesAllocationsHereAndInsideTheLibrary) {
+  // The count must be able to fail: an allocation in this file and one inside libstride (a
+  // constructor sizing its workspace) are both counted.
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
+  CountAllocations in_test;
+  Eigen::VectorXd v(16);
+  v.setZero();
+  EXPECT_GT(in_test.stop(), 0);
+  CountAllocations in_library;
+  const DenseQpSolver solver(8, 0, 24);
+  EXPECT_GT(in_library.stop(), 0);
 }
 
 TEST(DenseQpSolverNoMalloc, ControllerSizesSolveWithoutAllocating) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   // The per-tick problem sizes (foothold, whole-body control, a com-plan SQP step) solved
-  // repeatedly in one object, by both Hessian paths, inside the guard; results checked after.
+  // repeatedly in one object, by both Hessian paths, counted; results checked after.
   struct Size {
     int n, m_eq, m_in;
   };
@@ -84,18 +69,17 @@ TEST(DenseQpSolverNoMalloc, ControllerSizesSolveWithoutAllocating) {
     HessianFactor factor(s.n);
     std::vector<QpStatus> status_H(problems.size()), status_factor(problems.size());
     std::vector<Eigen::VectorXd> x(problems.size(), Eigen::VectorXd::Zero(s.n));
-    {
-      NoMalloc guard;
-      for (std::size_t k = 0; k < problems.size(); ++k) {
-        const RandomQp& p = problems[k];
-        status_H[k] = solver.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);
-        x[k].head(p.g.size()) = solver.x();
-        status_factor[k] = factor.compute(p.H);
-        if (status_factor[k] == QpStatus::kOptimal) {
-          status_factor[k] = solver.solve(factor, p.g, p.A_eq, p.b_eq, p.D, p.f);
-        }
+    CountAllocations count;
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      const RandomQp& p = problems[k];
+      status_H[k] = solver.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);
+      x[k].head(p.g.size()) = solver.x();
+      status_factor[k] = factor.compute(p.H);
+      if (status_factor[k] == QpStatus::kOptimal) {
+        status_factor[k] = solver.solve(factor, p.g, p.A_eq, p.b_eq, p.D, p.f);
       }
     }
+    EXPECT_EQ(count.stop(), 0) << "n=" << s.n;
     for (std::size_t k = 0; k < problems.size(); ++k) {
       SCOPED_TRACE(::testing::Message() << "n=" << s.n << " problem " << k);
       EXPECT_EQ(status_H[k], QpStatus::kOptimal);
@@ -103,7 +87,7 @@ TEST(DenseQpSolverNoMalloc, ControllerSizesSolveWithoutAllocating) {
       const RandomQp& p = problems[k];
       const int n = static_cast<int>(p.g.size());
       ASSERT_EQ(solver.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f), QpStatus::kOptimal);
-      EXPECT_EQ(x[k].head(n), Eigen::VectorXd(solver.x()));  // same result outside the guard
+      EXPECT_EQ(x[k].head(n), Eigen::VectorXd(solver.x()));  // same result when solved again
       EXPECT_LT(testing::kktResiduals(p, solver.x(), solver.y_eq(), solver.y_in()).max(), 1e-10);
     }
   }
@@ -111,7 +95,8 @@ TEST(DenseQpSolverNoMalloc, ControllerSizesSolveWithoutAllocating) {
 
 TEST(DenseQpSolverNoMalloc, BlocksEdgeCasesAndFailuresDoNotAllocate) {
   // Blocks of larger matrices, zero-constraint problems, infeasible and non-convex problems
-  // and the iteration limit: every exit path of solve, inside the guard.
+  // and the iteration limit: every exit path of solve, counted.
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   const RandomQp p = makeProblem(30, 10, 40, 7, false);
   Eigen::MatrixXd big = Eigen::MatrixXd::Zero(100, 40);
   big.block(0, 5, 30, 30) = p.H;
@@ -129,18 +114,16 @@ TEST(DenseQpSolverNoMalloc, BlocksEdgeCasesAndFailuresDoNotAllocate) {
   QpSettings tight;
   tight.max_iterations = 3;
   DenseQpSolver limited(30, 10, 41, tight);
-  QpStatus blocks, no_eq, no_in, no_constraints, infeasible, not_convex, max_iter;
-  {
-    NoMalloc guard;
-    blocks = solver.solve(big.block(0, 5, 30, 30), p.g, big.block(30, 5, 10, 30), p.b_eq,
-                          big.block(40, 5, 40, 30), p.f);
-    no_eq = solver.solve(p.H, p.g, none, none_v, p.D, p.f);
-    no_in = solver.solve(p.H, p.g, p.A_eq, p.b_eq, none, none_v);
-    no_constraints = solver.solve(p.H, p.g, none, none_v, none, none_v);
-    infeasible = solver.solve(p.H, p.g, p.A_eq, p.b_eq, D_infeasible, f_infeasible);
-    not_convex = solver.solve(indefinite, p.g, p.A_eq, p.b_eq, p.D, p.f);
-    max_iter = limited.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);
-  }
+  CountAllocations count;
+  const QpStatus blocks = solver.solve(big.block(0, 5, 30, 30), p.g, big.block(30, 5, 10, 30),
+                                       p.b_eq, big.block(40, 5, 40, 30), p.f);
+  const QpStatus no_eq = solver.solve(p.H, p.g, none, none_v, p.D, p.f);
+  const QpStatus no_in = solver.solve(p.H, p.g, p.A_eq, p.b_eq, none, none_v);
+  const QpStatus no_constraints = solver.solve(p.H, p.g, none, none_v, none, none_v);
+  const QpStatus infeasible = solver.solve(p.H, p.g, p.A_eq, p.b_eq, D_infeasible, f_infeasible);
+  const QpStatus not_convex = solver.solve(indefinite, p.g, p.A_eq, p.b_eq, p.D, p.f);
+  const QpStatus max_iter = limited.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);
+  EXPECT_EQ(count.stop(), 0);
   EXPECT_EQ(blocks, QpStatus::kOptimal);
   EXPECT_EQ(no_eq, QpStatus::kOptimal);
   EXPECT_EQ(no_in, QpStatus::kOptimal);
@@ -155,14 +138,17 @@ TEST(DenseQpSolverNoMalloc, RowMajorArgumentIsCopied) {
   // converted into a temporary, which allocates. Feed column-major storage on per-tick paths.
   const RandomQp p = makeProblem(8, 0, 24, 3, false);
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> D_row = p.D;
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   DenseQpSolver solver(8, 0, 24);
-  ::testing::FLAGS_gtest_death_test_style = "threadsafe";
-  EXPECT_DEATH(
-      {
-        NoMalloc guard;
-        solver.solve(p.H, p.g, p.A_eq, p.b_eq, D_row, p.f);
-      },
-      "heap allocation is forbidden");
+  solver.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);  // column-major: the reference
+  CountAllocations column_major;
+  const QpStatus status_column = solver.solve(p.H, p.g, p.A_eq, p.b_eq, p.D, p.f);
+  EXPECT_EQ(column_major.stop(), 0);
+  CountAllocations row_major;
+  const QpStatus status_row = solver.solve(p.H, p.g, p.A_eq, p.b_eq, D_row, p.f);
+  EXPECT_GT(row_major.stop(), 0);
+  EXPECT_EQ(status_column, QpStatus::kOptimal);
+  EXPECT_EQ(status_row, QpStatus::kOptimal);
 }
 
 }  // namespace

@@ -7,14 +7,8 @@ if("robot" IN_LIST STRIDE_MODULES)
 endif()
 stride_add_gtest(NAME stride_test_wbc SOURCES ${wbc_tests})
 
-# The malloc-guard test compiles lib/wbc's and lib/qp's sources into its own binary with
-# EIGEN_RUNTIME_NO_MALLOC and assertions on: the guard only sees allocations in code compiled
-# with it (libstride is not), and RelWithDebInfo's NDEBUG would silence it.
+# Its own binary: the allocation counter interposes malloc for the whole process.
 if("robot" IN_LIST STRIDE_MODULES)
-  file(GLOB wbc_sources ${CMAKE_SOURCE_DIR}/lib/wbc/*.cpp)
-  file(GLOB qp_sources ${CMAKE_SOURCE_DIR}/lib/qp/*.cpp)
-  stride_add_gtest(NAME stride_test_wbc_no_malloc
-    SOURCES no_malloc_test.cpp ${wbc_sources} ${qp_sources})
-  target_compile_definitions(stride_test_wbc_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-  target_compile_options(stride_test_wbc_no_malloc PRIVATE -UNDEBUG)
+  stride_add_gtest(NAME stride_test_wbc_no_malloc SOURCES no_malloc_test.cpp
+    LIBS stride_test_allocation_counter)
 endif()

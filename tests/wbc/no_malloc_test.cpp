@@ -1,14 +1,6 @@
 // Proves the per-tick paths of lib/wbc (null spaces, the hierarchical optimization, the
-// controller's step) allocate nothing after construction, against Eigen's
-// malloc guard: this binary compiles lib/wbc's and lib/qp's sources itself with
-// EIGEN_RUNTIME_NO_MALLOC and assertions on (tests/wbc/CMakeLists.txt), so an Eigen heap
-// allocation inside them aborts while set_is_malloc_allowed(false) is in force.
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "build this test with EIGEN_RUNTIME_NO_MALLOC (see tests/wbc/CMakeLists.txt)"
-#endif
-#ifdef NDEBUG
-#error "build this test with assertions on (-UNDEBUG), or the malloc guard is silent"
-#endif
+// controller's step) allocate nothing after construction: every heap allocation of the process
+// is counted while they run (tests/support/allocation_counter.hpp), in libstride as it is built.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "stride/wbc/hierarchical_optimization.hpp"
 #include "stride/wbc/null_space_basis.hpp"
 #include "wbc_fixture.hpp"
@@ -23,31 +16,23 @@
 namespace stride::wbc {
 namespace {
 
-class NoMalloc {
- public:
-  NoMalloc() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~NoMalloc() { Eigen::internal::set_is_malloc_allowed(true); }
-};
+using stride::test::allocationCountingAvailable;
+using stride::test::CountAllocations;
 
-TEST(WbcNoMalloc, GuardIsLive) {
-  // The guard must be able to fail, in this file and inside lib/wbc's compiled code.
-  ::testing::FLAGS_gtest_death_test_style = "threadsafe";
-  EXPECT_DEATH(
-      {
-        NoMalloc guard;
-        VectorX v(16);
-        v.setZero();
-      },
-      "heap allocation is forbidden");
-  EXPECT_DEATH(
-      {
-        NoMalloc guard;
-        NullSpaceBasis basis(4, 4);
-      },
-      "heap allocation is forbidden");
+TEST(WbcNoMalloc, CounterSeesAllocationsHereAndInsideTheLibrary) {
+  // The count must be able to fail, in this file and inside libstride.
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
+  CountAllocations in_test;
+  VectorX v(16);
+  v.setZero();
+  EXPECT_GT(in_test.stop(), 0);
+  CountAllocations in_library;
+  const NullSpaceBasis basis(4, 4);
+  EXPECT_GT(in_library.stop(), 0);
 }
 
 TEST(WbcNoMalloc, NullSpaceBasisOfChangingSizes) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   std::mt19937 rng(1);
   std::normal_distribution<double> normal;
   std::vector<MatrixX> matrices;
@@ -59,12 +44,13 @@ TEST(WbcNoMalloc, NullSpaceBasisOfChangingSizes) {
     }
   }
   NullSpaceBasis basis(12, 18);
-  NoMalloc guard;
+  CountAllocations count;
   for (const MatrixX& B : matrices) basis.compute(B);
-  SUCCEED();
+  EXPECT_EQ(count.stop(), 0);
 }
 
 TEST(WbcNoMalloc, HierarchicalOptimizationOfChangingStacks) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   // Stacks of different sizes, hard and soft, with conflicts (slacks, relaxation, polishing),
   // solved one after the other as a controller would over ticks.
   std::mt19937 rng(2);
@@ -96,7 +82,7 @@ TEST(WbcNoMalloc, HierarchicalOptimizationOfChangingStacks) {
   }
   HierarchicalOptimization ho({26, 3, 16, 16});
   int solved = 0;
-  NoMalloc guard;
+  CountAllocations count;
   for (const Stack& s : stacks) {
     ho.reset(s.n);
     for (int p = 0; p < 3; ++p) {
@@ -106,13 +92,15 @@ TEST(WbcNoMalloc, HierarchicalOptimizationOfChangingStacks) {
     }
     solved += ho.solve() != HoStatus::kFailed ? 1 : 0;
   }
+  EXPECT_EQ(count.stop(), 0);
   EXPECT_EQ(solved, 12);
 }
 
 TEST(WbcNoMalloc, ControllerTicksOverChangingContacts) {
+  if (!allocationCountingAvailable()) GTEST_SKIP() << "a sanitizer interposes malloc";
   // A trot-like sequence of stance sets (4, 2 diagonal, 3, 2, none, early and late touch-down),
   // a failing tick (NaN input) and the plane-normal option, one controller, inputs prepared
-  // beforehand: every step() runs under the guard.
+  // beforehand: every step() is counted.
   testing::RobotFixture f;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -140,15 +128,14 @@ TEST(WbcNoMalloc, ControllerTicksOverChangingContacts) {
   config.normal_source = NormalSource::kPlane;
   WholeBodyController wbc_plane(f.joints(), f.feet(), f.model.torqueLimits(), config);
   int safe = 0;
-  {
-    NoMalloc guard;
-    for (int round = 0; round < 2; ++round) {
-      for (const WbcInput& in : inputs) {
-        safe += wbc.step(in).status == WbcStatus::kSafe ? 1 : 0;
-        wbc_plane.step(in);
-      }
+  CountAllocations count;
+  for (int round = 0; round < 2; ++round) {
+    for (const WbcInput& in : inputs) {
+      safe += wbc.step(in).status == WbcStatus::kSafe ? 1 : 0;
+      wbc_plane.step(in);
     }
   }
+  EXPECT_EQ(count.stop(), 0);
   EXPECT_EQ(safe, 2);  // only the NaN ticks
 }
 
