@@ -63,3 +63,11 @@ stride_add_loop_test(NAME stride_loop_slanted_step
   SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/slanted-step.yaml
   CONTROLLER "${full_pipeline}" RECORD slanted-step.strd
   MIN_DISTANCE 1.8 MAX_VEL_RMS 0.1 REQUIRE_SUCCESS TIMEOUT 600)
+
+# The thesis' dynamic lateral walk over a step (Fig. 6.4): forward up the 10 cm step and back
+# down, the whole scenario (18 s), the whole perceptive pipeline: goal reached, no fall,
+# hip-to-foot limits kept. The walk sways more than a trot (vel_rms 0.19 m/s measured at 0.2 m/s).
+stride_add_loop_test(NAME stride_loop_lateral_walk_step
+  SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/lateral-walk-step.yaml
+  CONTROLLER "${full_pipeline}" RECORD lateral-walk-step.strd
+  MIN_DISTANCE 2.8 MAX_VEL_RMS 0.25 REQUIRE_SUCCESS TIMEOUT 600)

@@ -76,8 +76,15 @@ TEST(Scenario, Step14cmIsUpAndBackDown) {
 
 TEST(Scenario, LateralStepAndRoughAndPushes) {
   const Scenario lateral = parseExample("lateral-walk-step.yaml");
-  EXPECT_NEAR(lateral.terrain.terrain.height(Position(0.3, 0.4)), 0.0, 1e-12);
-  EXPECT_NEAR(lateral.terrain.terrain.height(Position(-0.3, 0.6)), 0.10, 1e-12);
+  // Forward over a 10 cm platform from x = 1.0 to 2.2 m.
+  EXPECT_NEAR(lateral.terrain.terrain.height(Position(0.9, 0.3)), 0.0, 1e-12);
+  EXPECT_NEAR(lateral.terrain.terrain.height(Position(1.1, -0.3)), 0.10, 1e-12);
+  EXPECT_NEAR(lateral.terrain.terrain.height(Position(2.3, 0.0)), 0.0, 1e-12);
+  ASSERT_EQ(lateral.commands.size(), 3u);
+  EXPECT_EQ(lateral.commands[1].gait, "dynamic_lateral_walk");
+  EXPECT_GT(lateral.commands[1].v_x,
+            0.0);  // the gait's footfall sequence is lateral, not its travel
+  EXPECT_EQ(lateral.commands[1].v_y, 0.0);
   const Scenario rough = parseExample("rough.yaml");
   EXPECT_NEAR(rough.terrain.terrain.height(Position(0.5, 0.1)), 0.0, 1e-12);  // flat start
   EXPECT_EQ(rough.terrain.terrain.friction(Position(2.7, 0.0)), 0.4);
