@@ -12,13 +12,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/photo.hpp>
 
+#include "map_test_constants.hpp"
 #include "stride/map/elevation_inpainting.hpp"
 
 namespace stride::map {
 namespace {
 
-constexpr double kRes = 0.02;
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+using testing::kNaN;
+using testing::kRes;
 
 double plane(int ix, int iy) {
   return 0.4 + 0.25 * (ix + 0.5) * kRes - 0.15 * (iy + 0.5) * kRes;

@@ -7,12 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "map_test_constants.hpp"
 #include "stride/map/map_processing.hpp"
 
 namespace stride::map {
 namespace {
 
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+using testing::kNaN;
 
 GridGeometry grid(int nx, int ny, double res = 0.02) {
   GridGeometry g;

@@ -15,12 +15,13 @@
 #include <pcl/search/kdtree.h>
 #include <Eigen/Eigenvalues>
 
+#include "map_test_constants.hpp"
 #include "stride/map/surface_normals.hpp"
 
 namespace stride::map {
 namespace {
 
-constexpr double kRes = 0.02;
+using testing::kRes;
 
 Eigen::Vector3d normalAt(const SurfaceMeasures& m, int ix, int iy) {
   return Eigen::Vector3d(m.normal_x(ix, iy), m.normal_y(ix, iy), m.normal_z(ix, iy));

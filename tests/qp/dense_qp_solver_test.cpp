@@ -48,14 +48,7 @@ void expectKkt(const Qp& qp, const DenseQpSolver& solver, double tol = 1e-12) {
   EXPECT_LT(res.complementarity, tol);
 }
 
-MatrixXd randomSpd(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  testing::RandomQpOptions o;
-  o.n = n;
-  o.m_eq = 0;
-  o.m_in = 0;
-  return testing::makeRandomQp(rng, o).H;
-}
+using testing::randomSpd;
 
 TEST(DenseQpSolver, UnconstrainedDiagonalClosedForm) {
   // min Σ ½h_i x_i² + g_i x_i has x_i = −g_i/h_i and objective −½Σ g_i²/h_i.

@@ -15,15 +15,7 @@
 namespace stride::qp {
 namespace {
 
-Eigen::MatrixXd randomSpd(int n, unsigned seed, double log10_condition = 3.0) {
-  std::mt19937 rng(seed);
-  testing::RandomQpOptions o;
-  o.n = n;
-  o.m_eq = 0;
-  o.m_in = 0;
-  o.log10_condition = log10_condition;
-  return testing::makeRandomQp(rng, o).H;
-}
+using testing::randomSpd;
 
 TEST(HessianFactor, ComputeSatisfiesDefiningIdentities) {
   // L Lᵀ reproduces H and J0 whitens it, to rounding, for several sizes within one object.

@@ -90,4 +90,16 @@ inline RandomQp makeRandomQp(std::mt19937& rng, const RandomQpOptions& o) {
   return qp;
 }
 
+// A random symmetric positive definite n × n matrix, eigenvalues log-uniform over
+// log10_condition decades (the H of makeRandomQp without constraints).
+inline Eigen::MatrixXd randomSpd(int n, unsigned seed, double log10_condition = 3.0) {
+  std::mt19937 rng(seed);
+  RandomQpOptions o;
+  o.n = n;
+  o.m_eq = 0;
+  o.m_in = 0;
+  o.log10_condition = log10_condition;
+  return makeRandomQp(rng, o).H;
+}
+
 }  // namespace stride::qp::testing

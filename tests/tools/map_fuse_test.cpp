@@ -24,7 +24,9 @@
 namespace stride {
 namespace {
 
+using test::expectMalformed;
 using test::ProcessResult;
+using test::writeFile;
 
 std::vector<io::Frame> mapsOf(const std::vector<io::Frame>& frames, std::string_view source) {
   std::vector<io::Frame> maps;
@@ -40,21 +42,6 @@ test::WalkSpec smallWalk() {
   w.spacing = 0.02;
   w.half_width = 0.4;
   return w;
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
-
-// The malformed-input contract: exit 65, one stderr line naming frame index and byte offset.
-void expectMalformed(const ProcessResult& r, const std::string& reason = {}) {
-  EXPECT_EQ(r.status, 65) << r.err;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  static const std::regex form("^map-fuse: frame [0-9]+ at byte [0-9]+: .+$");
-  EXPECT_TRUE(std::regex_match(lines[0], form)) << lines[0];
-  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
 }
 
 void expectUsage(const ProcessResult& r, int status, const std::string& reason) {
@@ -245,7 +232,7 @@ TEST(MapFuse, SelfFilterNeedsTheJointPositions) {
   frames.push_back(test::robotStateFrame(0.0, 0, sc.w_T_b, {0.1, 0.2}));
   const ProcessResult r = test::mapFuse({"--robot", sc.urdf_path, "--robot-config", sc.config_path},
                                         test::binaryStream(frames));
-  expectMalformed(r, "RobotState has 2 joint positions, the robot 12 joints");
+  expectMalformed("map-fuse", r, "RobotState has 2 joint positions, the robot 12 joints");
   // --no-self-filter needs none.
   EXPECT_EQ(test::mapFuse({"--robot", sc.urdf_path, "--no-self-filter"}, test::binaryStream(frames))
                 .status,
@@ -486,25 +473,31 @@ std::string cloudJson(const std::string& points, const std::string& orientation)
 TEST(MapFuseBadInput, EveryMalformedInputExitsWithOneLine) {
   const auto frames = test::walkOverStep(smallWalk());
   const std::string good = test::binaryStream({frames.begin(), frames.begin() + 6});
-  expectMalformed(test::mapFuse({}, good + good.substr(0, good.size() / 3)), "truncated");
+  expectMalformed("map-fuse", test::mapFuse({}, good + good.substr(0, good.size() / 3)),
+                  "truncated");
   std::mt19937 rng(5);
   for (int trial = 0; trial < 3; ++trial) {
     std::string noise(100 + rng() % 400, '\0');
     for (char& c : noise) c = static_cast<char>(rng());
     noise[0] = 'r';  // binary, not '{'
-    expectMalformed(test::mapFuse({}, good + noise));
+    expectMalformed("map-fuse", test::mapFuse({}, good + noise));
   }
   const std::string unit = "{\"w\":0,\"x\":1,\"y\":0,\"z\":0}";
-  expectMalformed(test::mapFuse({}, cloudJson("0,0,1,NaN,0,1", unit)), "NaN at payload.points[3]");
-  expectMalformed(test::mapFuse({}, cloudJson("0,0,1,0,0", unit)), "not a multiple of 3");
-  expectMalformed(test::mapFuse({}, cloudJson("0,0,1", "{\"w\":0,\"x\":0,\"y\":0,\"z\":0}")),
+  expectMalformed("map-fuse", test::mapFuse({}, cloudJson("0,0,1,NaN,0,1", unit)),
+                  "NaN at payload.points[3]");
+  expectMalformed("map-fuse", test::mapFuse({}, cloudJson("0,0,1,0,0", unit)),
+                  "not a multiple of 3");
+  expectMalformed("map-fuse",
+                  test::mapFuse({}, cloudJson("0,0,1", "{\"w\":0,\"x\":0,\"y\":0,\"z\":0}")),
                   "not a unit quaternion");
   std::string negative;  // diag(-1, ..., -1)
   for (int i = 0; i < 36; ++i) negative += std::string(i ? "," : "") + (i % 7 == 0 ? "-1" : "0");
   std::string line = cloudJson("0,0,1", unit);
   line.insert(line.find("\"points\""), "\"pose_covariance\":[" + negative + "],");
-  expectMalformed(test::mapFuse({}, line), "payload.pose_covariance is not a covariance");
+  expectMalformed("map-fuse", test::mapFuse({}, line),
+                  "payload.pose_covariance is not a covariance");
   expectMalformed(
+      "map-fuse",
       test::mapFuse({},
                     "{\"payload_type\":\"ElevationMap\",\"payload\":{\"resolution\":0.02,"
                     "\"nx\":3,\"ny\":2,\"layers\":[{\"name\":\"elevation\",\"data\":[0,0,0]}]}}"

@@ -21,7 +21,9 @@
 namespace stride {
 namespace {
 
+using test::expectMalformed;
 using test::ProcessResult;
+using test::writeFile;
 
 // A 2 m × 1.2 m map at 2 cm of a floor with a step of 15 cm at x = 1 m (cell column 50),
 // variance 1e-6 m² and bounds ±2 mm; two unknown cells inside the floor (a hole to fill).
@@ -68,20 +70,6 @@ std::vector<io::Frame> mapsOf(const std::vector<io::Frame>& frames) {
     if (f.type() == fb::Payload::ElevationMap) maps.push_back(f);
   }
   return maps;
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
-
-void expectMalformed(const ProcessResult& r, const std::string& reason) {
-  EXPECT_EQ(r.status, 65) << r.err;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  static const std::regex form("^map-score: frame [0-9]+ at byte [0-9]+: .+$");
-  EXPECT_TRUE(std::regex_match(lines[0], form)) << lines[0];
-  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
 }
 
 void expectOneLine(const ProcessResult& r, int status, const std::string& reason) {
@@ -317,39 +305,49 @@ std::string mapJson(const std::string& payload) {
 
 TEST(MapScoreBadInput, EveryMalformedInputExitsWithOneLine) {
   const std::string good = test::binaryStream({stepMap()});
-  expectMalformed(test::mapScore({}, good + good.substr(0, good.size() / 2)), "truncated");
+  expectMalformed("map-score", test::mapScore({}, good + good.substr(0, good.size() / 2)),
+                  "truncated");
   std::mt19937 rng(11);
   for (int trial = 0; trial < 3; ++trial) {
     std::string noise(100 + rng() % 400, '\0');
     for (char& c : noise) c = static_cast<char>(rng());
     noise[0] = 'r';
     const ProcessResult r = test::mapScore({}, good + noise);
-    expectMalformed(r, "frame 1 at byte " + std::to_string(good.size()));
+    expectMalformed("map-score", r, "frame 1 at byte " + std::to_string(good.size()));
   }
-  expectMalformed(test::mapScore({},
+  expectMalformed("map-score",
+                  test::mapScore({},
                                  "{\"payload_type\":\"PointCloud\",\"payload\":{\"points\":"
                                  "[0,0,1,0,NaN,1]}}\n"),
                   "NaN at payload.points[4]");
   const std::string layer6 = "\"layers\":[{\"name\":\"elevation\",\"data\":[0,0,0,0,0,0]}]";
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":3," + layer6)),
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":3," + layer6)),
                   "nx * ny = 9");
   expectMalformed(
+      "map-score",
       test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":4000000000,\"ny\":4000000000")),
       "more than map-score's limit");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":8192,\"ny\":4096")),
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":8192,\"ny\":4096")),
                   "33554432 cells");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0,\"nx\":3,\"ny\":2," + layer6)),
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0,\"nx\":3,\"ny\":2," + layer6)),
                   "payload.resolution must be > 0 (got 0)");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":-0.02,\"nx\":3,\"ny\":2," + layer6)),
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":-0.02,\"nx\":3,\"ny\":2," + layer6)),
                   "payload.resolution must be > 0 (got -0.02)");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.2,\"nx\":3,\"ny\":2," + layer6)),
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0.2,\"nx\":3,\"ny\":2," + layer6)),
                   "coarser than the normal radius");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":0,\"ny\":2")),
+  expectMalformed("map-score", test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":0,\"ny\":2")),
                   "without cells");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":2,\"layers\":"
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":2,\"layers\":"
                                              "[{\"name\":\"variance\",\"data\":[0,0,0,0,0,0]}]")),
                   "without an elevation layer");
-  expectMalformed(test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":2,\"layers\":"
+  expectMalformed("map-score",
+                  test::mapScore({}, mapJson("\"resolution\":0.02,\"nx\":3,\"ny\":2,\"layers\":"
                                              "[{\"name\":\"elevation\",\"data\":[0,0,0,0,0,0]},"
                                              "{\"name\":\"elevation\",\"data\":[1,1,1,1,1,1]}]")),
                   "payload.layers[1] \"elevation\" is not after \"elevation\"");
