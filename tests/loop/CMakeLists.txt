@@ -71,3 +71,11 @@ stride_add_loop_test(NAME stride_loop_lateral_walk_step
   SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/lateral-walk-step.yaml
   CONTROLLER "${full_pipeline}" RECORD lateral-walk-step.strd
   MIN_DISTANCE 2.8 MAX_VEL_RMS 0.25 REQUIRE_SUCCESS TIMEOUT 600)
+
+# The flat trot at 0.5 m/s (the 0.6 s fast_trot), the whole scenario (10 s), the whole
+# perceptive pipeline: goal reached, no fall, and the RMS velocity error within issue 9's
+# 0.1 m/s (0.079-0.080 measured on seeds 1-4).
+stride_add_loop_test(NAME stride_loop_flat_trot_fast
+  SCENARIO ${CMAKE_SOURCE_DIR}/examples/scenarios/flat-trot-fast.yaml
+  CONTROLLER "${full_pipeline}" RECORD flat-trot-fast.strd
+  MIN_DISTANCE 3.5 MAX_VEL_RMS 0.1 REQUIRE_SUCCESS TIMEOUT 600)
