@@ -41,12 +41,21 @@ endif()
 #    TU). The trade-off: in optimized code gdb shows fewer variables' values (more "optimized
 #    out", locations less precise); backtraces, line stepping, types and breakpoints are unchanged.
 #  * tests/ and tests/bench get line tables only (-g1, see tests/CMakeLists.txt).
+#  * unity builds (CMake's UNITY_BUILD) for the test binaries and the tools: a target's sources
+#    compile in batches, #included into one generated TU, so GoogleTest, Eigen, CLI11 and the lib
+#    headers are parsed, and their shared templates instantiated and optimized, once per batch
+#    instead of once per file (the tests' CPU time halved: 634 s -> 314 s). The price: a change
+#    to one file recompiles its batch, and file-local names (anonymous namespaces, statics) must
+#    not repeat within a target. -DSTRIDE_UNITY=OFF for a tight edit-compile loop on one file.
+#    Not libstride: it is what developers edit most, and its TUs already share a PCH.
 #  * precompiled headers (GCC only: the sanitize and fuzz builds use clang) for the headers every
 #    TU of a target parses: Eigen for libstride (lib/CMakeLists.txt); CLI11, the tool skeleton,
 #    the FlatBuffers headers, Eigen and yaml-cpp for tools/ (tools/common/CMakeLists.txt). Not
 #    for the tests (see tests/CMakeLists.txt).
 add_compile_options(
   $<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU>,$<CONFIG:RelWithDebInfo>>:-fno-var-tracking-assignments>)
+option(STRIDE_UNITY "Unity builds for the test binaries and the tools" ON)
+set(STRIDE_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch")
 option(STRIDE_PCH "Precompiled headers for libstride and the tools (GCC)" ON)
 set(STRIDE_USE_PCH OFF)
 if(STRIDE_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT STRIDE_SANITIZE AND NOT STRIDE_FUZZ)

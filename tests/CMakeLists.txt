@@ -10,25 +10,18 @@ include(GoogleTest)
 # with -g for that). lib/ and tools/ keep full -g.
 add_compile_options($<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>,$<CONFIG:RelWithDebInfo>>:-g1>)
 
+# Unity builds of the test binaries: see the build-time note in the top-level CMakeLists.txt.
+
 # No precompiled header for the tests: with GoogleTest + Eigen precompiled (which saved ~1.5 s
 # per test TU), GCC 12 no longer treats std::string's inlined code as system-header code and
 # 18 test TUs fail on its known false positive -Warray-bounds in char_traits::copy
 # (operator+ on strings), which -Werror makes fatal.
 
-# Build time (issue 2): each test binary is a unity build (CMake's UNITY_BUILD: its sources are
-# compiled a batch at a time, #included into one generated TU), so GoogleTest, Eigen and the
-# lib headers are parsed, and their common templates instantiated and optimized, once per batch
-# instead of once per file. The price: a change to one test file recompiles its batch, and
-# file-local names (anonymous namespaces, statics) must not repeat within a binary. Turn it off
-# for a tight edit-compile loop on one test file: -DSTRIDE_UNITY_TESTS=OFF.
-option(STRIDE_UNITY_TESTS "Compile each test binary's sources in unity batches" ON)
-set(STRIDE_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch of a test binary")
-
 # stride_add_gtest(NAME <name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(stride_add_gtest)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  if(STRIDE_UNITY_TESTS)
+  if(STRIDE_UNITY)
     set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON
       UNITY_BUILD_BATCH_SIZE ${STRIDE_UNITY_BATCH_SIZE})
   endif()

@@ -33,6 +33,10 @@ foreach(dir IN LISTS tool_dirs)
   endif()
   file(GLOB tool_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   add_executable(${tool} ${tool_sources})
+  if(STRIDE_UNITY)  # see the build-time note in the top-level CMakeLists.txt
+    set_target_properties(${tool} PROPERTIES UNITY_BUILD ON
+      UNITY_BUILD_BATCH_SIZE ${STRIDE_UNITY_BATCH_SIZE})
+  endif()
   target_link_libraries(${tool} PRIVATE stride stride_tool)
   if(STRIDE_USE_PCH)
     target_precompile_headers(${tool} REUSE_FROM stride_tool)

@@ -7,6 +7,10 @@ add_library(stride_tool STATIC
   option_table.cpp
   robot_source.cpp
   tool.cpp)
+if(STRIDE_UNITY)  # see the build-time note in the top-level CMakeLists.txt
+  set_target_properties(stride_tool PROPERTIES UNITY_BUILD ON
+    UNITY_BUILD_BATCH_SIZE ${STRIDE_UNITY_BATCH_SIZE})
+endif()
 target_include_directories(stride_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(stride_tool PUBLIC stride CLI11::CLI11)
 # The headers every tool TU parses (CLI11, the skeleton, the FlatBuffers headers, Eigen,
