@@ -28,10 +28,12 @@
 #include "stride/robot/configuration.hpp"
 #include "stride/robot/kinematics.hpp"
 #include "stride/robot/urdf_loader.hpp"
+#include "tool_contract.hpp"
 
 namespace stride {
 namespace {
 
+using test::expectMalformed;
 using test::ProcessResult;
 
 std::string readText(const std::string& path) {
@@ -472,13 +474,6 @@ void expectOneLine(const ProcessResult& r, int status, const std::string& reason
   EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
 }
 
-void expectMalformed(const ProcessResult& r, const std::string& reason) {
-  expectOneLine(r, 65, reason);
-  static const std::regex form("^com-plan: frame [0-9]+ at byte [0-9]+: .+$");
-  ASSERT_FALSE(r.errLines().empty());
-  EXPECT_TRUE(std::regex_match(r.errLines()[0], form)) << r.errLines()[0];
-}
-
 // The walk as JSON Lines with the first match of `pattern` on the first line of a `type` frame
 // replaced by `replacement`.
 std::string withEdited(const std::vector<io::Frame>& frames, fb::Payload type,
@@ -513,7 +508,7 @@ TEST(ComPlanBadInput, EveryMalformedInputExitsWithOneLine) {
                   b.finish(fb::CreateContactScheduleDirect(b.fbb(), "trot", 0.8, 0.0, 0.8, &legs),
                            {0.0, 0, "footholds"}));
     frames.erase(frames.begin() + 3);  // the walk's own schedule of tick 0, which would replace it
-    expectMalformed(comPlan({}, binaryStream(frames)), "ContactSchedule has 3 legs");
+    expectMalformed("com-plan", comPlan({}, binaryStream(frames)), "ContactSchedule has 3 legs");
   }
   {
     io::FrameBuilder b;
@@ -529,7 +524,7 @@ TEST(ComPlanBadInput, EveryMalformedInputExitsWithOneLine) {
                  {0.0, 0, "footholds"}));
     frames.push_back(in[4]);  // tick 0's RobotState
     ASSERT_EQ(in[4].type(), fb::Payload::RobotState);
-    expectMalformed(comPlan({}, binaryStream(frames)), "names leg 7");
+    expectMalformed("com-plan", comPlan({}, binaryStream(frames)), "names leg 7");
   }
   {
     io::FrameBuilder b;
@@ -542,7 +537,7 @@ TEST(ComPlanBadInput, EveryMalformedInputExitsWithOneLine) {
     frames.push_back(
         b.finish(fb::CreateFootholdsDirect(b.fbb(), nullptr, &legs), {0.0, 0, "footholds"}));
     frames.push_back(in[4]);
-    expectMalformed(comPlan({}, binaryStream(frames)), "Footholds has 2 legs");
+    expectMalformed("com-plan", comPlan({}, binaryStream(frames)), "Footholds has 2 legs");
   }
   // A RobotState with 5 joint positions.
   {
@@ -552,13 +547,15 @@ TEST(ComPlanBadInput, EveryMalformedInputExitsWithOneLine) {
     std::vector<io::Frame> frames = {in[0], in[1], in[2], in[3]};
     frames.push_back(
         b.finish(fb::CreateRobotStateDirect(b.fbb(), &pose, nullptr, &jp), {0.0, 0, "simulate"}));
-    expectMalformed(comPlan({}, binaryStream(frames)), "5 joint positions");
+    expectMalformed("com-plan", comPlan({}, binaryStream(frames)), "5 joint positions");
   }
   // A NaN in a finite field: the optimized foothold, the robot's base position.
-  expectMalformed(comPlan({}, withEdited(in, fb::Payload::Footholds, R"("optimized":\{"x":[^,]+)",
+  expectMalformed("com-plan",
+                  comPlan({}, withEdited(in, fb::Payload::Footholds, R"("optimized":\{"x":[^,]+)",
                                          R"("optimized":{"x":NaN)")),
                   "NaN at payload.legs[0].optimized.x");
-  expectMalformed(comPlan({}, withEdited(in, fb::Payload::RobotState, R"("position":\{"x":[^,]+)",
+  expectMalformed("com-plan",
+                  comPlan({}, withEdited(in, fb::Payload::RobotState, R"("position":\{"x":[^,]+)",
                                          R"("position":{"x":NaN)")),
                   "NaN at payload.base_pose.position.x");
   // No robot at all.

@@ -24,6 +24,7 @@
 #include "stride/robot/kinematics.hpp"
 #include "stride/robot/robot_files.hpp"
 #include "stride/robot/urdf_loader.hpp"
+#include "tool_contract.hpp"
 
 namespace stride {
 namespace {
@@ -518,13 +519,6 @@ TEST(Footholds, JsonOutputCarriesTheSameFrames) {
 }
 
 TEST(Footholds, MalformedInputExits65WithOneLine) {
-  static const std::regex form("^footholds: frame [0-9]+ at byte [0-9]+: .+$");
-  const auto expectMalformed = [](const ProcessResult& r, const std::string& reason) {
-    expectOneLine(r, 65, reason);
-    if (!r.errLines().empty()) {
-      EXPECT_TRUE(std::regex_match(r.errLines()[0], form)) << r.errLines()[0];
-    }
-  };
   // A layer of another size than nx * ny (JSON: a builder would refuse to make it).
   const std::string nine = "[0,0,0,0,0,0,0,0,0]", six = "[1,1,1,1,1,1]";
   for (const char* layer : {"elevation", "normal_y", "score_binary"}) {
@@ -537,17 +531,18 @@ TEST(Footholds, MalformedInputExits65WithOneLine) {
         "{\"stamp\":0,\"seq\":0,\"payload_type\":\"ElevationMap\",\"payload\":{"
         "\"resolution\":0.02,\"nx\":3,\"ny\":3,\"origin\":{\"x\":0,\"y\":0},\"layers\":[" +
         layers + "]}}\n";
-    expectMalformed(footholds({}, map_json + test::encode({state(0.0, 0)}, io::Encoding::Json)),
-                    "has 6 values, nx * ny = 9");
+    test::expectMalformed(
+        "footholds", footholds({}, map_json + test::encode({state(0.0, 0)}, io::Encoding::Json)),
+        "has 6 values, nx * ny = 9");
   }
-  expectMalformed(footholds({}, stream({state(0.0, 0, 0.0, 0.0, 0.0, 3)})),
-                  "RobotState has 3 feet, the robot 4 legs");
+  test::expectMalformed("footholds", footholds({}, stream({state(0.0, 0, 0.0, 0.0, 0.0, 3)})),
+                        "RobotState has 3 feet, the robot 4 legs");
   // A NaN where the format wants a finite number (the stream layer's check).
   const std::string nan_state =
       "{\"stamp\":0,\"seq\":0,\"payload_type\":\"RobotState\",\"payload\":{\"base_pose\":"
       "{\"position\":{\"x\":NaN,\"y\":0,\"z\":0.5},\"orientation\":{\"w\":1,\"x\":0,\"y\":0,"
       "\"z\":0}}}}\n";
-  expectMalformed(footholds({}, nan_state), "NaN");
+  test::expectMalformed("footholds", footholds({}, nan_state), "NaN");
   // No robot at all.
   const ProcessResult no_robot = test::runProcess({FOOTHOLDS_BINARY, "--gait-dir", kGaitDir},
                                                   stream({state(0.0, 0)}), std::size_t{1} << 30);

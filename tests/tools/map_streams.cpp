@@ -5,9 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-
-#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
@@ -19,15 +16,6 @@ namespace stride::test {
 void writeFile(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
-}
-
-void expectMalformed(const std::string& tool, const ProcessResult& r, const std::string& reason) {
-  EXPECT_EQ(r.status, 65) << r.err;
-  const auto lines = r.errLines();
-  ASSERT_EQ(lines.size(), 1u) << r.err;
-  const std::regex form("^" + tool + ": frame [0-9]+ at byte [0-9]+: .+$");
-  EXPECT_TRUE(std::regex_match(lines[0], form)) << lines[0];
-  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
 }
 
 Isometry3 downLookingSensor(const Vector3& p_w) {

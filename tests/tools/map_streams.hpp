@@ -17,15 +17,11 @@
 #include "stride/common/types.hpp"
 #include "stride/io/frame.hpp"
 #include "stride/map/sensor_noise_model.hpp"
+#include "tool_contract.hpp"
 
 namespace stride::test {
 
 void writeFile(const std::string& path, const std::string& text);
-
-// The malformed-input contract of `tool` (map-fuse, map-score): exit 65 and one stderr line
-// "<tool>: frame N at byte B: ..." that contains `reason`.
-void expectMalformed(const std::string& tool, const ProcessResult& r,
-                     const std::string& reason = {});
 
 // A floor at z = 0 and, for x ≥ step_x, a plateau at step_height.
 struct StepWorld {
