@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "stride/formats/frame_generated.h"
 #include "stride/io/error.hpp"
 #include "stride/io/json_parser.hpp"
 
@@ -71,11 +72,36 @@ bool Reader::fill() {
 
 bool Reader::next(Frame& frame) {
   frame.root_ = nullptr;  // the buffer is about to be reused: empty until a frame is adopted
-  if (!encoding_) {
-    if (available() == 0 && !fill()) return false;  // an empty stream is a valid, empty one
-    encoding_ = staging_[begin_] == '{' ? Encoding::Json : Encoding::Binary;
-  }
+  if (!encoding_ && !detectEncoding()) return false;  // an empty stream is a valid, empty one
   return *encoding_ == Encoding::Json ? nextJson(frame) : nextBinary(frame);
+}
+
+bool Reader::detectEncoding() {
+  // A size-prefixed FlatBuffer keeps its identifier after the length prefix and the root
+  // offset; every frame is longer than that, so waiting for these bytes never stalls lockstep.
+  constexpr std::size_t kIdentifierAt = 2 * kPrefixSize;
+  constexpr std::size_t kSniff = kIdentifierAt + flatbuffers::kFileIdentifierLength;
+  while (available() < kSniff && fill()) {
+  }
+  if (available() == 0) return false;
+  const std::uint8_t* p = staging_.get() + begin_;
+  const std::size_t n = available();
+  if (n >= kSniff && std::memcmp(p + kIdentifierAt, fb::FrameIdentifier(),
+                                 flatbuffers::kFileIdentifierLength) == 0) {
+    encoding_ = Encoding::Binary;
+    return true;
+  }
+  const std::size_t bom = n >= 3 && p[0] == 0xef && p[1] == 0xbb && p[2] == 0xbf ? 3 : 0;
+  std::size_t i = bom;
+  while (i < n && (p[i] == ' ' || p[i] == '\t' || p[i] == '\r' || p[i] == '\n')) ++i;
+  if (i == n || p[i] == '{') {
+    encoding_ = Encoding::Json;
+    begin_ += bom;  // RFC 8259 §8.1: a reader may ignore a leading byte order mark
+    return true;
+  }
+  // Neither: read as binary, so the error speaks of length prefixes and identifiers.
+  encoding_ = Encoding::Binary;
+  return true;
 }
 
 bool Reader::nextBinary(Frame& frame) {

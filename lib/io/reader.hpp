@@ -2,8 +2,10 @@
 // Reads frames from a file descriptor with read(2), never through stdio or iostreams: a
 // frame whose bytes have arrived is returned at once, without waiting to fill a buffer, so
 // tools connected by pipes run in lockstep (the closed loop's tick protocol). The encoding is
-// detected from the first byte: '{' means JSON Lines, anything else size-prefixed binary (a
-// FlatBufferBuilder's length prefix is a multiple of 4 and never has low byte 0x7b).
+// detected from the first frame: binary when its file identifier `STRD` is in place (stream
+// bytes 8-11, after the length prefix and the root offset), JSON Lines when the stream starts
+// with '{' after an optional UTF-8 byte order mark and whitespace, binary otherwise (so random
+// bytes get the binary reader's errors).
 //
 // Hostile input costs little: the length prefix (or the JSON line length) is checked against
 // the frame-size limit before anything is allocated, and a frame's buffer grows only as its
@@ -52,6 +54,7 @@ class Reader {
   bool fill();  // one read(2) into the staging buffer; false at end of stream
   std::size_t readSome(std::uint8_t* into, std::size_t n);
   std::size_t available() const { return end_ - begin_; }
+  bool detectEncoding();  // false at the end of an empty stream
   bool nextBinary(Frame& frame);
   bool nextJson(Frame& frame);
 

@@ -178,6 +178,44 @@ TEST(Reader, JsonAllowsBlankLinesAndAMissingFinalNewline) {
   EXPECT_EQ(frames[1].index(), 1u);
 }
 
+TEST(Reader, JsonMayStartWithAByteOrderMarkBlankLinesAndSpaces) {
+  // Detection looks past an optional UTF-8 BOM and whitespace for the '{'.
+  const std::string line = "{\"stamp\":1,\"payload_type\":\"Event\",\"payload\":{\"code\":\"a\"}}";
+  for (const std::string lead : {"\xef\xbb\xbf", "\n", " ", "\r\n\t  \n", "\xef\xbb\xbf\n  "}) {
+    test::MemoryFd in(lead + line + "\n  " + line + "\n");
+    io::Reader reader(in.fd());
+    io::Frame f;
+    ASSERT_TRUE(reader.next(f)) << testing::PrintToString(lead);
+    EXPECT_EQ(reader.encoding(), Encoding::Json);
+    EXPECT_EQ(f.type(), fb::Payload::Event);
+    ASSERT_TRUE(reader.next(f));
+    EXPECT_FALSE(reader.next(f));
+  }
+}
+
+TEST(Reader, BinaryIsDetectedByTheIdentifierNotTheFirstByte) {
+  // A frame whose length prefix has low byte 0x7b ('{'): a FlatBufferBuilder never writes one
+  // (its sizes are multiples of 4), but a frame with trailing bytes is a valid frame.
+  std::string bytes = bytesOf(test::sampleFrames()[4]);
+  while ((bytes.size() - 4) % 256 != 0x7b) bytes += '\0';
+  const std::uint32_t length = static_cast<std::uint32_t>(bytes.size() - 4);
+  std::memcpy(bytes.data(), &length, 4);
+  ASSERT_EQ(bytes[0], '{');
+  test::MemoryFd in(bytes + bytes);
+  io::Reader reader(in.fd());
+  io::Frame f;
+  ASSERT_TRUE(reader.next(f));
+  EXPECT_EQ(reader.encoding(), Encoding::Binary);
+  EXPECT_EQ(f.type(), test::sampleFrames()[4].type());
+  ASSERT_TRUE(reader.next(f));
+  EXPECT_FALSE(reader.next(f));
+}
+
+TEST(Reader, ByteOrderMarkInFrontOfBinaryIsNotJson) {
+  // Only JSON may follow a BOM: anything else is read as binary and refused as such.
+  expectFormatError("\xef\xbb\xbf" + bytesOf(test::sampleFrames()[4]), 0, 0, "exceeds the limit");
+}
+
 TEST(ReaderErrors, TruncatedFrame) {
   const io::Frame f = test::sampleFrames()[1];
   const std::string whole = bytesOf(f);
