@@ -7,6 +7,7 @@ target_sources(stride PRIVATE
   frame_builder.cpp
   frame_check.cpp
   json_parser.cpp
+  json_syntax.cpp
   json_writer.cpp
   number_format.cpp
   reader.cpp

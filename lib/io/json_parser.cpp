@@ -5,6 +5,7 @@
 
 #include <flatbuffers/idl.h>
 
+#include "stride/io/json_syntax.hpp"
 #include "stride/io/schema.hpp"
 
 namespace stride::io {
@@ -64,6 +65,8 @@ std::string JsonParser::parse(const std::string& line, AlignedBytes& out) {
   if (const auto nul = line.find('\0'); nul != std::string::npos) {
     return "NUL byte at column " + std::to_string(nul + 1) + " of a JSON line";
   }
+  // The IDL parser also reads schema statements and JSON5-like text: only strict JSON reaches it.
+  if (auto error = strictJsonError(line)) return std::move(*error);
   if (!parser_->Parse(line.c_str())) return describe(parser_->error_, line);
   out.assign(parser_->builder_.GetBufferPointer(), parser_->builder_.GetSize());
   return {};

@@ -1,8 +1,10 @@
 #pragma once
 // JSON Lines input: FlatBuffers' own schema-driven parser (flatbuffers::Parser) on the
 // embedded schema text, so a hand-written line is read exactly as flatc would read it
-// (NaN/Infinity accepted, unknown fields rejected). The parser is heavy to build (it parses
-// the schema), so one instance serves a whole stream.
+// (NaN/Infinity accepted, unknown fields rejected), after strictJsonError (json_syntax.hpp) has
+// let through only RFC 8259 text: the IDL parser alone would also run schema statements and
+// accept JSON5-like lines. The parser is heavy to build (it parses the schema), so one
+// instance serves a whole stream.
 #include <memory>
 #include <string>
 

@@ -7,6 +7,7 @@ stride_add_gtest(NAME stride_test_io
     field_path_test.cpp
     frame_builder_test.cpp
     frame_check_test.cpp
+    json_syntax_test.cpp
     readme_examples_test.cpp
     reader_test.cpp
     sample_frames.cpp

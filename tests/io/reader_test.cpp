@@ -299,7 +299,8 @@ TEST(ReaderErrors, InvalidJson) {
   expectFormatError(good + "{\"stamp\":1,\"bogus\":2}\n", 1, good.size(),
                     "invalid JSON at column 20: unknown field: bogus");
   expectFormatError(good + good.substr(0, 20) + '\0' + "x\n", 1, good.size(), "NUL byte");
-  expectFormatError(good + "{\"stamp\":1} trailing\n", 1, good.size(), "end of file");
+  expectFormatError(good + "{\"stamp\":1} trailing\n", 1, good.size(),
+                    "invalid JSON at column 13: text after the object");
 }
 
 TEST(ReaderErrors, JsonOfAnUnknownPayloadType) {
