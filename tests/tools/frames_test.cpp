@@ -170,9 +170,10 @@ TEST(FramesExitStatus, MissingFileUsageAndBrokenPipe) {
   ::close(fds[1]);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  // A reader that stops early is a normal end: quietly, with 141 (what a shell shows for cat).
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 74);
-  EXPECT_EQ(err.contents(), "frames: output closed by the reader (broken pipe)\n");
+  EXPECT_EQ(WEXITSTATUS(status), 141);
+  EXPECT_EQ(err.contents(), "");
 }
 
 TEST(FramesCat, ConvertsBothWaysAndPassesThroughBytes) {

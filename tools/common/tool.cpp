@@ -1,7 +1,9 @@
 #include "common/tool.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <iostream>
 
@@ -89,7 +91,8 @@ Tool::Tool(std::string name, std::string summary)
   app_.set_version_flag("--version", versionText(name_), "Print the version and exit");
   app_.footer(
       "Exit status: 0 end of input, 64 usage error, 65 malformed input, 66 unreadable file, "
-      "70 internal error, 74 output error (e.g. downstream closed).");
+      "70 internal error, 74 output error (disk full, stdout closed), 141 the reader of the "
+      "output went away (quietly).");
   options_.flag("--json", flags_.json, "Write JSON Lines instead of size-prefixed binary");
   options_
       .add("--drop", flags_.drop,
@@ -153,8 +156,33 @@ Command& Tool::command(const std::string& name, const std::string& summary) {
   return *commands_.back();
 }
 
+namespace {
+
+// A descriptor 0-2 that the caller closed (`>&-`) would be handed out again by the tool's first
+// open(), and whatever the tool writes to stdout would land in that file (simulate --record
+// wrote every frame twice). /dev/null is parked there instead, opened in the direction that
+// makes every read or write on it fail with EBADF: a closed stdout stays an output error (74).
+// Returns whether stdout was closed.
+bool reserveStandardDescriptors() {
+  bool stdout_closed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    if (fd == 1) stdout_closed = true;
+    const int got = ::open("/dev/null", (fd == 0 ? O_WRONLY : O_RDONLY) | O_CLOEXEC);
+    if (got >= 0 && got != fd) {
+      ::dup2(got, fd);
+      ::close(got);
+    }
+  }
+  return stdout_closed;
+}
+
+}  // namespace
+
 int Tool::run(int argc, char** argv) {
-  // A closed downstream pipe shows up as EPIPE (one diagnostic, exit 74), not as a silent kill.
+  stdout_closed_ = reserveStandardDescriptors();
+  // A closed downstream pipe shows up as EPIPE (a quiet exit 141), not as a kill by SIGPIPE:
+  // simulate must tell a dead controller stage (its own pipe) from a reader of its stdout.
   std::signal(SIGPIPE, SIG_IGN);
   if (commands_.empty()) {
     app_.add_option("FILE", files_, "Input streams, read in order (default: stdin; - is stdin)");
@@ -190,8 +218,8 @@ int Tool::run(int argc, char** argv) {
     diagnostic(name_, e.what());
     return kExitNoInput;
   } catch (const io::OutputError& e) {
-    diagnostic(name_, e.brokenPipe() ? std::string("output closed by the reader (broken pipe)")
-                                     : std::string("cannot write output: ") + e.what());
+    if (e.brokenPipe()) return kExitBrokenPipe;  // the reader had enough: no message
+    diagnostic(name_, std::string("cannot write output: ") + e.what());
     return kExitIoError;
   } catch (const std::exception& e) {
     diagnostic(name_, std::string("internal error: ") + e.what());

@@ -49,14 +49,18 @@
 namespace stride::tool {
 
 // Exit status (design.md; sysexits.h values). 74 is added for output that can't be written
-// (a downstream process gone: EPIPE; a full disk).
+// (a full disk, a closed stdout). A reader that stops early (`frames cat --json run.strd |
+// head`, EPIPE) is normal in a pipeline: the tool then exits quietly with 141, the status a
+// shell shows for `cat` killed by SIGPIPE, so `set -o pipefail` treats every tool alike and a
+// cut-off run (simulate) never looks like a completed one (0).
 enum ExitCode : int {
-  kExitOk = 0,          // end of input
-  kExitUsage = 64,      // bad flags or arguments
-  kExitDataError = 65,  // malformed input: names frame index, byte offset and reason
-  kExitNoInput = 66,    // a file that can't be opened or read
-  kExitSoftware = 70,   // internal error (a bug)
-  kExitIoError = 74,    // output can't be written
+  kExitOk = 0,            // end of input
+  kExitUsage = 64,        // bad flags or arguments
+  kExitDataError = 65,    // malformed input: names frame index, byte offset and reason
+  kExitNoInput = 66,      // a file that can't be opened or read
+  kExitSoftware = 70,     // internal error (a bug)
+  kExitIoError = 74,      // output can't be written
+  kExitBrokenPipe = 141,  // the reader of stdout went away (128 + SIGPIPE); nothing printed
 };
 
 // An error with its exit status; the message becomes the one stderr line.
@@ -275,6 +279,8 @@ class Tool {
   OptionTable& options() { return options_; }
   CLI::App& cli() { return app_; }
   const CommonFlags& flags() const { return flags_; }
+  // True when the tool was started with stdout closed (`>&-`); writing to it then fails (74).
+  bool stdoutClosed() const { return stdout_closed_; }
 
   // Filter tools: keep the latest frame of these types for the tick handler. Forward::No for
   // a type the tool replaces with its own output (it is then not passed on).
@@ -306,6 +312,7 @@ class Tool {
   std::function<void()> on_start_;
   std::vector<std::unique_ptr<Command>> commands_;
   bool print_option_table_ = false;
+  bool stdout_closed_ = false;
 };
 
 }  // namespace stride::tool
