@@ -42,6 +42,10 @@ void GaitPattern::validate() const {
   if (!(cycle_time > 0.0) || !std::isfinite(cycle_time)) {
     throw GaitFormatError("gait '" + name + "': cycle_time must be a positive number of seconds");
   }
+  if (cycle_time < kMinCycleTime || cycle_time > kMaxCycleTime) {
+    throw GaitFormatError("gait '" + name + "': cycle_time must be between 0.1 and 10 s, got " +
+                          std::to_string(cycle_time));
+  }
   if (legs.empty()) throw GaitFormatError("gait '" + name + "': legs: at least one leg expected");
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const LegPhases& leg = legs[i];

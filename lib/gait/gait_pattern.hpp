@@ -25,9 +25,14 @@ struct LegPhases {
   double touchdown = 0.0;  // phase of touch-down, [0, 1), != liftoff
 };
 
+// Accepted cycle times: the scheduler keeps about horizon / cycle_time swings per leg, so a
+// cycle of 1e-9 s would allocate gigabytes; ten seconds is slower than any walk.
+inline constexpr double kMinCycleTime = 0.1;   // s
+inline constexpr double kMaxCycleTime = 10.0;  // s
+
 struct GaitPattern {
   std::string name;
-  double cycle_time = 1.0;             // s, > 0
+  double cycle_time = 1.0;             // s, in [kMinCycleTime, kMaxCycleTime]
   std::vector<std::string> leg_names;  // as written in the file (may be empty strings)
   std::vector<LegPhases> legs;         // in the robot's leg order (LF, RF, LH, RH)
 

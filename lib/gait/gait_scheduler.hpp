@@ -59,6 +59,11 @@ struct ContactSchedule {
   Eigen::MatrixXi stance;                   // legs x capacity, first support_count columns valid
 };
 
+// Longest planning horizon a tool accepts (footholds' horizon, the span of a ContactSchedule
+// com-plan plans over): com-plan's work grows with it (one 20 s support phase: 2.3 s and
+// 352 MB per plan), and the thesis plans about one gait cycle ahead.
+inline constexpr double kMaxHorizon = 4.0;  // s
+
 class GaitScheduler {
  public:
   // All gaits must have the same leg count; `initial_gait` names the gait running from

@@ -15,6 +15,13 @@
 
 namespace stride::map {
 
+// The cell sides a tool accepts, for every map that enters one (map-fuse's --resolution and
+// config, an ElevationMap frame in map-score, footholds, wbc-step): the work of map-score's
+// normals and of footholds' grid walks grows with 1/resolution (1e-8 m: seconds per tick;
+// below 1e-11 an int cast overflows), and a cell wider than a metre holds no foothold.
+inline constexpr double kMinResolution = 1e-3;  // m
+inline constexpr double kMaxResolution = 1.0;   // m
+
 struct MapConfig {
   double length_x = 2.5;     // m, along x of W; rounded to whole cells
   double length_y = 2.5;     // m, along y of W

@@ -73,6 +73,9 @@ RobotConfig parseRobotConfig(std::string_view yaml_text) {
           } catch (const YAML::Exception&) {
             fail("'nominal_stance." + name + "' must list numbers (rad)");
           }
+          // NaN would pass every later range check (the joint limits) unnoticed.
+          if (!std::isfinite(q.back()))
+            fail("'nominal_stance." + name + "' must list finite numbers (rad), got " + x.Scalar());
         }
         config.nominal_stance[name] = q;
       }

@@ -439,7 +439,12 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
                         std::to_string(s.control_rate) + " Hz)");
     if (s.physics_rate > 100000.0) r["physics"].fail("must be <= 100000 Hz");
   }
-  if (root.has("duration")) s.duration = root["duration"].positive();
+  if (root.has("duration")) {
+    s.duration = root["duration"].positive();
+    if (s.duration > kMaxDuration)
+      root["duration"].fail("must be <= " + std::to_string(static_cast<int>(kMaxDuration)) +
+                            " s, got " + root["duration"].raw().Scalar());
+  }
   if (root.has("seed")) s.seed = root["seed"].unsignedInteger();
   if (root.has("commands")) {
     const Node list = root["commands"];

@@ -105,6 +105,11 @@ struct HoldGains {
   double kd = 8.0;    // N m s/rad
 };
 
+// Longest simulated run (duration and --duration): an hour of simulated time is already
+// about an hour of wall time with the whole controller; beyond it a typo (1e300) would run
+// until killed.
+inline constexpr double kMaxDuration = 3600.0;  // s
+
 struct Scenario {
   std::string name;  // the scenario file's name, for messages
   ScenarioRobot robot;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "stride/gait/gait_scheduler.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/storage_reuse.hpp"
 #include "stride/robot/configuration.hpp"
@@ -132,6 +133,17 @@ void PlanInputBuilder::checkSchedule(const io::Frame& f) const {
     }
   }
   if (s->support() == nullptr) return;
+  // The plan's size follows the support phases' span: bounded where it enters.
+  if (s->support()->size() > 0) {
+    const fb::SupportPolygon* first = s->support()->Get(0);
+    const fb::SupportPolygon* final = s->support()->Get(s->support()->size() - 1);
+    if (first->interval() != nullptr && final->interval() != nullptr &&
+        final->interval()->end() - first->interval()->start() > gait::kMaxHorizon + 1e-6) {
+      malformed(f, "ContactSchedule support phases span " +
+                       std::to_string(final->interval()->end() - first->interval()->start()) +
+                       " s, more than com-plan's limit of 4 s (gait::kMaxHorizon)");
+    }
+  }
   double last = -std::numeric_limits<double>::infinity();
   for (unsigned k = 0; k < s->support()->size(); ++k) {
     const fb::SupportPolygon* p = s->support()->Get(k);

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "common/tool.hpp"
+#include "stride/map/elevation_map.hpp"
 #include "stride/robot/configuration.hpp"
 #include "stride/robot/kinematics.hpp"
 
@@ -74,6 +75,13 @@ std::vector<Position> nominalStanceOffsets(const robot::RobotModel& model) {
 MapLayers viewMap(const io::Frame& frame, foothold::TerrainMap& map) {
   const fb::ElevationMap& m = *frame.payload<fb::ElevationMap>();
   if (!(m.resolution() > 0.0)) malformed(frame, "ElevationMap resolution must be > 0");
+  // The grid walks of the edge search cost distance / resolution steps.
+  if (m.resolution() < map::kMinResolution || m.resolution() > map::kMaxResolution) {
+    malformed(frame,
+              "payload.resolution must be between 0.001 and 1 m (map::kMinResolution, "
+              "kMaxResolution), got " +
+                  std::to_string(m.resolution()));
+  }
   if (m.nx() == 0 || m.ny() == 0) malformed(frame, "ElevationMap without cells");
   const std::uint64_t cells = std::uint64_t{m.nx()} * m.ny();
   if (cells > (std::uint64_t{1} << 24)) {

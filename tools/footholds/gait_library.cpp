@@ -28,7 +28,7 @@ gait::GaitPattern readGaitFile(const std::string& path) {
   try {
     return gait::parseGaitPattern(text.str());
   } catch (const gait::GaitFormatError& e) {
-    throw tool::UsageError("gait file " + path + ": " + e.what());
+    throw tool::ToolError(tool::kExitDataError, "gait file " + path + ": " + e.what());
   }
 }
 

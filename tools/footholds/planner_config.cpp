@@ -3,12 +3,15 @@
 #include <stdexcept>
 
 #include "map-fuse/yaml_config.hpp"  // the strict YAML reader the tools share
+#include "stride/gait/gait_scheduler.hpp"
 
 namespace stride::footholds {
 
 void readConfig(const std::string& path, ToolConfig& config) {
   tool::YamlSection root = tool::YamlSection::load(path);
   root.read("horizon", config.planner.horizon);
+  if (!(config.planner.horizon > 0.0 && config.planner.horizon <= gait::kMaxHorizon))
+    root.fail("horizon", "must be > 0 and <= 4 s (gait::kMaxHorizon)");
 
   tool::YamlSection fh = root.section("footholds");
   foothold::FootholdParams& p = config.planner.footholds;

@@ -39,6 +39,11 @@ void validate(const FuseSettings& s) {
   if (!(m.resolution > 0.0) || !std::isfinite(m.resolution)) {
     throw std::invalid_argument("--resolution must be > 0 (got " + number(m.resolution) + ")");
   }
+  if (m.resolution < map::kMinResolution || m.resolution > map::kMaxResolution) {
+    throw std::invalid_argument("--resolution must be between " + number(map::kMinResolution) +
+                                " and " + number(map::kMaxResolution) + " m (got " +
+                                number(m.resolution) + ")");
+  }
   if (!(m.length_x >= m.resolution) || !std::isfinite(m.length_x) ||
       !(m.length_y >= m.resolution) || !std::isfinite(m.length_y)) {
     throw std::invalid_argument("--length-x and --length-y must be at least one cell (" +

@@ -3,6 +3,7 @@
 // every key must be known (a misspelt key is an error, not a silently kept default), every
 // value must have the key's type, and the message names the file and the key's full path.
 // An unreadable file exits 66, anything else wrong with it 64 (design.md's exit codes).
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -47,8 +48,12 @@ class YamlSection {
   }
 
   // Reads `key` into value when present (value keeps its default otherwise).
+  // Every number a config holds must be finite: NaN passes every range check after it.
   void read(const std::string& key, double& value) {
-    scalar(key, "a number", [&](const YAML::Node& n) { value = n.as<double>(); });
+    scalar(key, "a finite number", [&](const YAML::Node& n) {
+      value = n.as<double>();
+      if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
+    });
   }
   void read(const std::string& key, int& value) {
     scalar(key, "an integer", [&](const YAML::Node& n) { value = n.as<int>(); });
@@ -69,6 +74,7 @@ class YamlSection {
     } catch (const YAML::Exception&) {
       fail(key, "expected [x, y, z] of numbers");
     }
+    if (!value.allFinite()) fail(key, "expected [x, y, z] of finite numbers");
   }
 
   // Throws UsageError naming the first key that no read() or section() asked for.

@@ -8,6 +8,7 @@
 #include "common/tool.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/io/number_format.hpp"
+#include "stride/map/elevation_map.hpp"
 
 namespace stride::mapscore {
 
@@ -52,6 +53,10 @@ void MapScorer::check(const io::Frame& frame) const {
   if (!(m.resolution() > 0.0)) {
     malformed(frame, "payload.resolution must be > 0 (got " + number(m.resolution()) + ")");
   }
+  if (m.resolution() < map::kMinResolution || m.resolution() > map::kMaxResolution) {
+    malformed(frame, "payload.resolution must be between " + number(map::kMinResolution) + " and " +
+                         number(map::kMaxResolution) + " m (got " + number(m.resolution()) + ")");
+  }
   if (m.nx() == 0 || m.ny() == 0) {
     malformed(frame, "ElevationMap without cells (nx = " + std::to_string(m.nx()) +
                          ", ny = " + std::to_string(m.ny()) + ")");
@@ -60,6 +65,13 @@ void MapScorer::check(const io::Frame& frame) const {
   if (cells > kMaxCells) {
     malformed(frame, "ElevationMap of nx * ny = " + std::to_string(cells) +
                          " cells, more than map-score's limit of " + std::to_string(kMaxCells));
+  }
+  // The normals' cost per cell grows with (radius / resolution)^2.
+  if (processor_.config().normal_radius > kMaxNormalRadiusCells * m.resolution()) {
+    malformed(frame, "ElevationMap resolution " + number(m.resolution()) +
+                         " m is too fine for the normal radius " +
+                         number(processor_.config().normal_radius) + " m: at most " +
+                         std::to_string(kMaxNormalRadiusCells) + " cells per radius");
   }
   if (!(m.resolution() <= processor_.config().normal_radius)) {
     malformed(frame, "ElevationMap resolution " + number(m.resolution()) +

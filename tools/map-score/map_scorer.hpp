@@ -16,6 +16,8 @@ namespace stride::mapscore {
 // Largest map accepted (cells): a map beyond it is malformed input, not something to allocate
 // gigabytes for. 4096², e.g. an 80 m square at 2 cm.
 inline constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 24;
+// Largest normal radius in cells of the map (a normal fits a plane to about pi r^2 cells).
+inline constexpr int kMaxNormalRadiusCells = 32;
 
 class MapScorer {
  public:

@@ -10,7 +10,8 @@
 // Exit status: 0 when the scenario is completed, 1 when the robot fell or missed the goal,
 // 64 bad flags or scenario, 65 a controller that breaks the protocol (closes, stalls, answers
 // another seq, sends a malformed frame) or a malformed robot file, 66 an unreadable file,
-// 70 internal error, 74 output that can't be written.
+// 70 internal error, 74 output that can't be written, 141 (quietly) the reader of stdout went
+// away.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -131,6 +132,12 @@ class Progress {
   Clock::time_point last_{};
 };
 
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -142,6 +149,11 @@ void run(tool::Tool& t, const Options& o) {
   if (o.hold && !o.controller.empty())
     throw tool::UsageError("--hold and --controller exclude each other");
   if (!(o.timeout > 0.0)) throw tool::UsageError("--timeout must be > 0");
+  if (o.duration && !(*o.duration > 0.0 && *o.duration <= sim::kMaxDuration)) {
+    throw tool::UsageError(
+        "--duration must be > 0 and <= " + std::to_string(static_cast<int>(sim::kMaxDuration)) +
+        " s, got " + shortest(*o.duration));
+  }
   if (!o.robot_config.empty() && o.robot.empty())
     throw tool::UsageError("--robot-config needs --robot");
   std::vector<std::string> files;
@@ -193,7 +205,10 @@ void run(tool::Tool& t, const Options& o) {
                               "cannot open " + files[0] + ": " + std::strerror(errno));
     }
   } else {
-    if (::isatty(1) != 1 || flags.json) to_stdout = std::make_unique<io::Writer>(1, encoding);
+    // With --record, a closed stdout (`>&-`) asks for the record alone; without, it is an
+    // output error (74) like any other.
+    if ((::isatty(1) != 1 || flags.json) && !(t.stdoutClosed() && !o.record.empty()))
+      to_stdout = std::make_unique<io::Writer>(1, encoding);
     if (!o.controller.empty()) {
       try {
         controller = std::make_unique<Controller>(o.controller);
@@ -393,7 +408,8 @@ int main(int argc, char** argv) {
   opts.add("--seed", o.seed,
            "Seed of the sensor noise and of everything random; overrides the "
            "scenario's");
-  opts.add("--duration", o.duration, "Simulated time; overrides the scenario's", "s")
+  opts.add("--duration", o.duration,
+           "Simulated time, at most 3600 s (sim::kMaxDuration); overrides the scenario's", "s")
       ->check(CLI::PositiveNumber);
   opts.add("--controller", o.controller,
            "Controller pipeline, run as sh -c CMD with its stdin and stdout wired to simulate");

@@ -7,6 +7,7 @@
 
 #include "stride/common/grid_view.hpp"
 #include "stride/io/eigen_view.hpp"
+#include "stride/map/elevation_map.hpp"
 #include "stride/robot/configuration.hpp"
 #include "stride/wbc/robot_input.hpp"
 #include "stride/wbc/terrain_normal.hpp"
@@ -163,6 +164,12 @@ void StreamInput::checkMap(const io::Frame& f) const {
   const fb::ElevationMap* m = f.payload<fb::ElevationMap>();
   if (io::findLayer(*m, "normal_x") != nullptr && !(m->resolution() > 0.0))
     malformed(f, "ElevationMap with resolution <= 0");
+  if (io::findLayer(*m, "normal_x") != nullptr &&
+      (m->resolution() < map::kMinResolution || m->resolution() > map::kMaxResolution))
+    malformed(f,
+              "payload.resolution must be between 0.001 and 1 m (map::kMinResolution, "
+              "kMaxResolution), got " +
+                  std::to_string(m->resolution()));
 }
 
 void StreamInput::build(const tool::Tick& tick, wbc::WbcInput& in) {
