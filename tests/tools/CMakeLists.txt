@@ -92,3 +92,23 @@ if(TARGET wbc-step)
     add_dependencies(stride_test_tools_wbc_step simulate)
   endif()
 endif()
+
+# Every tool on hostile input and hostile outputs (tests/malformed-inputs.md, EPIPE, /dev/full,
+# a closed stdout): needs every tool.
+set(hostile_tools frames map-fuse map-score footholds com-plan wbc-step simulate)
+set(hostile_ok ON)
+foreach(tool IN LISTS hostile_tools)
+  if(NOT TARGET ${tool})
+    set(hostile_ok OFF)
+  endif()
+endforeach()
+if(hostile_ok)
+  stride_add_gtest(NAME stride_test_tools_hostile SOURCES hostile_test.cpp)
+  foreach(tool IN LISTS hostile_tools)
+    string(TOUPPER ${tool} macro)
+    string(REPLACE "-" "_" macro ${macro})
+    target_compile_definitions(stride_test_tools_hostile PRIVATE
+      ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+    add_dependencies(stride_test_tools_hostile ${tool})
+  endforeach()
+endif()
