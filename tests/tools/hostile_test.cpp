@@ -534,6 +534,14 @@ TEST(HostileBounds, ComPlanRefusesASupportPhaseBeyondTheHorizonBound) {
                 "ContactSchedule support phases span 20.2");
 }
 
+TEST(HostileBounds, ComPlanRatesFitATickCount) {
+  // round(tick-rate / rate) overflowed its integer for absurd rates.
+  expectRefused(runTool({COM_PLAN_BINARY, "--tick-rate", "1e300"}, "", Stdout::Capture), 64,
+                "--tick-rate must be <= 100000 Hz");
+  expectRefused(runTool({COM_PLAN_BINARY, "--rate", "1e-300"}, "", Stdout::Capture), 64,
+                "--rate must be 0 (every tick) or >= 0.01 Hz");
+}
+
 TEST(HostileBounds, NaNInAToolConfigIsAUsageError) {
   test::ScratchDir dir;
   writeFile(dir.file("nan.yaml"), "fusion:\n  min_variance: .nan\n");

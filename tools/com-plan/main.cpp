@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
          "median and max) on stderr");
   tool::RobotSource robot(t);
 
+  constexpr double kMaxTickRate = 100000.0;  // Hz
+  constexpr double kMinPlanRate = 0.01;      // Hz: one plan per 100 s
   complan::PlanSettings settings;
   std::uint64_t period = 1;
   t.onStart([&] {
@@ -124,6 +126,13 @@ int main(int argc, char** argv) {
     }
     if (!(flags.tick_rate > 0.0) || !std::isfinite(flags.tick_rate)) {
       throw tool::UsageError("--tick-rate must be > 0");
+    }
+    // round(tick-rate / rate) is a tick count: bounded so that it fits one.
+    if (flags.tick_rate > kMaxTickRate) {
+      throw tool::UsageError("--tick-rate must be <= 100000 Hz (simulate's physics limit)");
+    }
+    if (flags.rate != 0.0 && flags.rate < kMinPlanRate) {
+      throw tool::UsageError("--rate must be 0 (every tick) or >= 0.01 Hz");
     }
     if (flags.rate > flags.tick_rate) {
       throw tool::UsageError("--rate must not exceed --tick-rate");

@@ -50,7 +50,7 @@ class YamlSection {
   // Reads `key` into value when present (value keeps its default otherwise).
   // Every number a config holds must be finite: NaN passes every range check after it.
   void read(const std::string& key, double& value) {
-    scalar(key, "a finite number", [&](const YAML::Node& n) {
+    scalar(key, "a number", [&](const YAML::Node& n) {
       value = n.as<double>();
       if (!std::isfinite(value)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
     });
