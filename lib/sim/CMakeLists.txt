@@ -4,4 +4,5 @@
 # tests, so every .cpp here is globbed rather than listed by one owner.
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 target_sources(stride PRIVATE ${sim_sources})
-target_link_libraries(stride PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM yaml-cpp ${OpenCV_LIBS})
+# Heightmap PNGs through libpng, not OpenCV's imgcodecs (heightmap_image.cpp says why).
+target_link_libraries(stride PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM yaml-cpp PkgConfig::PNG)

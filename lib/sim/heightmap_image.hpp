@@ -1,5 +1,5 @@
 #pragma once
-// Decoding a heightmap image (PNG, or any format OpenCV reads) from bytes in memory into the
+// Decoding a heightmap image (PNG, decoded by libpng) from bytes in memory into the
 // pixel array a Heightmap terrain takes. Reading the file is the tool's job (lib/ does no I/O);
 // this is the one place that knows about image formats.
 #include <cstdint>
@@ -12,7 +12,7 @@ namespace stride::sim {
 
 // Grey 8- or 16-bit images keep their depth; colour images are converted to grey first.
 // Throws std::runtime_error naming `what` (e.g. the file name) when the bytes are not an image
-// OpenCV can decode or the depth is neither 8 nor 16 bits.
+// libpng can decode or the depth is neither 8 nor 16 bits.
 HeightmapImage decodeHeightmapImage(std::span<const std::uint8_t> bytes, const std::string& what);
 
 }  // namespace stride::sim
