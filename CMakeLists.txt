@@ -71,6 +71,8 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(NLopt REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # compressed records (lib/io)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)    # heightmap images (lib/sim)
 # Bullet's float64 build: its pkg-config file carries -DBT_USE_DOUBLE_PRECISION.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs photo)

@@ -13,6 +13,8 @@ packages=(
   libpcl-dev               # point-cloud preprocessing, PCD files
   libopencv-dev            # inpainting, image I/O, pictures of maps
   zlib1g-dev               # PNG bytes of map pictures (lib/map; also pulled by libpng-dev)
+  libzstd-dev              # compressed records (lib/io)
+  libpng-dev               # heightmap images (lib/sim)
   libnlopt-dev libnlopt-cxx-dev            # SLSQP reference solver, QP cross-checks
   libbullet-dev            # Bullet 3.24, float64 build used (bullet-float64.pc)
   liburdfdom-dev           # URDF parsing

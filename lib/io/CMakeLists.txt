@@ -13,3 +13,5 @@ target_sources(stride PRIVATE
   schema.cpp
   utf8.cpp
   writer.cpp)
+# Compressed records (formats/README.md, "Compressed files").
+target_link_libraries(stride PRIVATE PkgConfig::ZSTD)

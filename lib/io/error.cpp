@@ -21,4 +21,8 @@ bool OutputError::brokenPipe() const {
   return errno_ == EPIPE;
 }
 
+bool OutputError::timedOut() const {
+  return errno_ == ETIMEDOUT;
+}
+
 }  // namespace stride::io

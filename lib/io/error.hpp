@@ -34,12 +34,14 @@ class InputError : public std::runtime_error {
   int errno_;
 };
 
-// write(2) failed; brokenPipe() when the reader went away (EPIPE).
+// write(2) failed; brokenPipe() when the reader went away (EPIPE), timedOut() when a writer's
+// wait limit passed without the reader taking anything (ETIMEDOUT).
 class OutputError : public std::runtime_error {
  public:
   OutputError(std::string what, int error_number);
   int errorNumber() const { return errno_; }
   bool brokenPipe() const;
+  bool timedOut() const;
 
  private:
   int errno_;

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <unistd.h>
+#include <zstd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -20,6 +21,8 @@ constexpr std::size_t kPrefixSize = sizeof(std::uint32_t);
 // the bytes received.
 constexpr std::size_t kFirstChunk = 64 * 1024;
 
+constexpr std::uint8_t kZstdMagic[4] = {0x28, 0xb5, 0x2f, 0xfd};
+
 bool isBlank(const std::string& s) {
   return s.find_first_not_of(" \t\r\n") == std::string::npos;
 }
@@ -33,15 +36,77 @@ Reader::Reader(int fd, ReaderOptions options)
 
 Reader::~Reader() = default;
 
+struct Reader::Decompressor {
+  ZSTD_DCtx* dctx = nullptr;
+  std::unique_ptr<std::uint8_t[]> input{new std::uint8_t[ZSTD_DStreamInSize()]};
+  ZSTD_inBuffer in{nullptr, 0, 0};
+  bool frame_done = true;  // no zstd frame is open (its end has been decoded)
+  ~Decompressor() { ZSTD_freeDCtx(dctx); }
+};
+
 std::size_t Reader::readSome(std::uint8_t* into, std::size_t n) {
+  std::size_t got;
+  if (zstd_) {
+    got = decompress(into, n);
+  } else {
+    got = readRaw(into, n);
+    if (!sniffed_ && got > 0) {
+      // The first read (into the empty staging buffer, n >= 4): a compressed stream?
+      sniffed_ = true;
+      while (got < sizeof kZstdMagic && std::memcmp(into, kZstdMagic, got) == 0) {
+        const std::size_t more = readRaw(into + got, n - got);
+        if (more == 0) break;
+        got += more;
+      }
+      if (got >= sizeof kZstdMagic && std::memcmp(into, kZstdMagic, sizeof kZstdMagic) == 0) {
+        zstd_ = std::make_unique<Decompressor>();
+        zstd_->dctx = ZSTD_createDCtx();
+        if (zstd_->dctx == nullptr) throw std::bad_alloc();
+        // The decoder's default window limit (128 MiB), stated: it bounds its memory.
+        ZSTD_DCtx_setParameter(zstd_->dctx, ZSTD_d_windowLogMax, 27);
+        std::memcpy(zstd_->input.get(), into, got);
+        zstd_->in = {zstd_->input.get(), got, 0};
+        zstd_->frame_done = false;
+        got = decompress(into, n);
+      }
+    }
+  }
+  read_total_ += got;
+  return got;
+}
+
+std::size_t Reader::decompress(std::uint8_t* into, std::size_t n) {
+  Decompressor& z = *zstd_;
+  ZSTD_outBuffer out{into, n, 0};
+  for (;;) {
+    // Called even without new input: the decoder may hold decoded bytes from the last call.
+    const bool had_input = z.in.pos < z.in.size;
+    if (had_input || !z.frame_done) {
+      const std::size_t r = ZSTD_decompressStream(z.dctx, &out, &z.in);
+      if (ZSTD_isError(r))
+        throw FormatError(frames_, position(),
+                          std::string("compressed stream: ") + ZSTD_getErrorName(r));
+      z.frame_done = r == 0;
+      if (out.pos > 0) return out.pos;
+      if (z.in.pos < z.in.size) continue;
+    }
+    const std::size_t got = readRaw(z.input.get(), ZSTD_DStreamInSize());
+    if (got == 0) {
+      if (!z.frame_done)
+        throw FormatError(frames_, position(),
+                          "truncated compressed stream: it ends inside a zstd frame");
+      return 0;
+    }
+    z.in = {z.input.get(), got, 0};
+  }
+}
+
+std::size_t Reader::readRaw(std::uint8_t* into, std::size_t n) {
   if (eof_) return 0;
   if (options_.before_read) options_.before_read();
   for (;;) {
     const ssize_t r = ::read(fd_, into, n);
-    if (r > 0) {
-      read_total_ += static_cast<std::uint64_t>(r);
-      return static_cast<std::size_t>(r);
-    }
+    if (r > 0) return static_cast<std::size_t>(r);
     if (r == 0) {
       eof_ = true;
       return 0;

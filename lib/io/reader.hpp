@@ -5,6 +5,10 @@
 // detected from the first byte: '{' means JSON Lines, anything else size-prefixed binary (a
 // FlatBufferBuilder's length prefix is a multiple of 4 and never has low byte 0x7b).
 //
+// A stream that starts with the zstd magic number (28 b5 2f fd: a compressed record,
+// formats/README.md "Compressed files") is decompressed on the way in, below the framing: frame
+// indices and byte offsets in messages count the decompressed stream.
+//
 // Hostile input costs little: the length prefix (or the JSON line length) is checked against
 // the frame-size limit before anything is allocated, and a frame's buffer grows only as its
 // bytes actually arrive, so a prefix that lies costs at most about twice what was sent. Every
@@ -50,7 +54,9 @@ class Reader {
 
  private:
   bool fill();  // one read(2) into the staging buffer; false at end of stream
-  std::size_t readSome(std::uint8_t* into, std::size_t n);
+  std::size_t readSome(std::uint8_t* into, std::size_t n);  // stream bytes (decompressed)
+  std::size_t readRaw(std::uint8_t* into, std::size_t n);   // the descriptor's bytes
+  std::size_t decompress(std::uint8_t* into, std::size_t n);
   std::size_t available() const { return end_ - begin_; }
   bool nextBinary(Frame& frame);
   bool nextJson(Frame& frame);
@@ -65,6 +71,9 @@ class Reader {
   bool eof_ = false;
   std::optional<Encoding> encoding_;
   std::unique_ptr<JsonParser> json_;
+  bool sniffed_ = false;  // the first bytes were checked for the zstd magic
+  struct Decompressor;
+  std::unique_ptr<Decompressor> zstd_;
 };
 
 }  // namespace stride::io

@@ -3,6 +3,7 @@
 stride_add_gtest(NAME stride_test_io
   SOURCES
     codec_test.cpp
+    compressed_stream_test.cpp
     eigen_view_test.cpp
     field_path_test.cpp
     frame_builder_test.cpp
@@ -11,6 +12,7 @@ stride_add_gtest(NAME stride_test_io
     reader_test.cpp
     sample_frames.cpp
   LABELS sanitize)
+target_link_libraries(stride_test_io PRIVATE PkgConfig::ZSTD)
 
 # --- sanitize preset ------------------------------------------------------------------------
 # `sanitize-targets` builds everything the sanitize test preset runs (tests labelled
@@ -38,7 +40,8 @@ if(STRIDE_FUZZ)
   add_executable(fuzz_reader fuzz_reader.cpp ${io_sources} ${STRIDE_SCHEMA_SOURCES})
   add_dependencies(fuzz_reader stride_schema)
   target_include_directories(fuzz_reader PRIVATE ${STRIDE_INCLUDE_DIR} ${STRIDE_GENERATED_DIR})
-  target_link_libraries(fuzz_reader PRIVATE Eigen3::Eigen flatbuffers::flatbuffers_shared)
+  target_link_libraries(fuzz_reader PRIVATE Eigen3::Eigen flatbuffers::flatbuffers_shared
+                        PkgConfig::ZSTD)
   target_compile_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
   set_property(GLOBAL APPEND PROPERTY STRIDE_SANITIZE_TARGETS fuzz_reader)
