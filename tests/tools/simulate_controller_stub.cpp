@@ -6,6 +6,7 @@
 //   --close-at K    exit without answering tick K
 //   --stall-at K    stop answering at tick K (keeps reading)
 //   --kill-at K     die of SIGKILL at tick K (a stage killed mid-run)
+//   --stop-at K     stop itself with SIGSTOP at tick K, before answering (a hung stage)
 //   --short         send a torque array one joint short
 //   --limp          zero gains (the robot falls)
 #include <signal.h>
@@ -21,7 +22,7 @@
 #include "stride/io/writer.hpp"
 
 int main(int argc, char** argv) {
-  long wrong_seq = -1, close_at = -1, stall_at = -1, kill_at = -1;
+  long wrong_seq = -1, close_at = -1, stall_at = -1, kill_at = -1, stop_at = -1;
   bool short_torque = false, limp = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (a == "--close-at" && i + 1 < argc) close_at = std::atol(argv[++i]);
     if (a == "--stall-at" && i + 1 < argc) stall_at = std::atol(argv[++i]);
     if (a == "--kill-at" && i + 1 < argc) kill_at = std::atol(argv[++i]);
+    if (a == "--stop-at" && i + 1 < argc) stop_at = std::atol(argv[++i]);
     if (a == "--short") short_torque = true;
     if (a == "--limp") limp = true;
   }
@@ -47,6 +49,10 @@ int main(int argc, char** argv) {
       if (k == kill_at) {
         out.flush();
         ::kill(::getpid(), SIGKILL);
+      }
+      if (k == stop_at) {
+        out.flush();
+        ::kill(::getpid(), SIGSTOP);  // continued only by simulate's SIGCONT when it gives up
       }
       if (q_hold.empty())
         q_hold.assign(state->joint_position()->begin(), state->joint_position()->end());

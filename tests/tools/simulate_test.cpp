@@ -182,6 +182,40 @@ TEST_F(Simulate, KilledStageIsNamedAndTheRecordEndsOnAWholeTick) {
   EXPECT_EQ(last_command, 19u);
 }
 
+// A stage that stops answering (SIGSTOP, as `kill -STOP` on com-plan) ends the run after
+// --timeout with a message naming it, and simulate leaves no stopped process behind: it
+// continues and terminates the pipeline. Bounded by the test's own timeout, not timed here.
+TEST_F(Simulate, StoppedStageIsNamedAfterTheTimeout) {
+  const std::string s = scenario("duration: 0.5\nsensor: {enabled: false}\n");
+  const test::ProcessResult r =
+      test::runProcess({kSimulate, "--scenario", s, "--timeout", "1", "--controller",
+                        "cat | " + kStub + " --stop-at 20 | cat"});
+  EXPECT_EQ(r.status, 65) << r.err;
+  EXPECT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("no JointCommand for tick 20 within 1.0 s (--timeout): stage 2 "
+                       "(simulate_controller_stub) is stopped"),
+            std::string::npos)
+      << r.err;
+}
+
+// The mkfifo form: simulate does not run the stages, so it cannot name the one that stopped;
+// it says so, after --timeout.
+TEST_F(Simulate, StoppedPipelineInTheFifoFormSaysItCannotKnowTheStage) {
+  const std::string s = scenario("duration: 0.5\nsensor: {enabled: false}\n");
+  const std::string a = file("to_stub"), b = file("to_sim"), err = file("err");
+  // Redirections open in order: the stub's `> b` meets simulate's `< b`, then `< a` its `> a`.
+  const std::string script = "mkfifo '" + a + "' '" + b + "' && { '" + kStub +
+                             "' --stop-at 20 > '" + b + "' < '" + a + "' & stub=$!; '" + kSimulate +
+                             "' --scenario '" + s + "' --timeout 1 < '" + b + "' > '" + a +
+                             "' 2> '" + err + "'; rc=$?; kill -KILL $stub; exit $rc; }";
+  const test::ProcessResult r = test::runProcess({"/bin/sh", "-c", script});
+  EXPECT_EQ(r.status, 65) << readFile(err);
+  EXPECT_NE(readFile(err).find("no JointCommand for tick 20 within 1.0 s (--timeout) (a stage "
+                               "stopped answering; simulate cannot know which"),
+            std::string::npos)
+      << readFile(err);
+}
+
 TEST_F(Simulate, LimpRobotFallsExit1) {
   const std::string s = scenario("duration: 3\nsensor: {enabled: false}\n");
   const test::ProcessResult r =

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -48,6 +50,95 @@ std::vector<std::string> plainWords(const std::string& stage) {
     i = end;
   }
   return words;
+}
+
+// Deep pipes: a 938 kB map passes in one write(2). Best effort: the system may refuse
+// (fs.pipe-max-size, the user's pipe-user-pages-soft), and 64 KiB pipes work, only slower.
+constexpr int kPipeSize = 1 << 20;
+// How long stages get to exit after SIGTERM before SIGKILL.
+constexpr double kStopWait = 2.0;
+
+bool makePipe(int fds[2]) {
+  if (::pipe2(fds, O_CLOEXEC) != 0) return false;
+  ::fcntl(fds[1], F_SETPIPE_SZ, kPipeSize);
+  return true;
+}
+
+// What a process is doing, from /proc: its state letter and, when it sleeps in a system call,
+// the call's number and first argument (/proc/PID/syscall, readable for our own children).
+struct ProcessActivity {
+  char state = '?';
+  long syscall = -1;  // -1: running or unknown
+  long fd = -1;
+};
+
+ProcessActivity activityOf(int pid) {
+  ProcessActivity a;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return a;
+  const auto paren = line.rfind(')');  // the command name may hold spaces and parentheses
+  if (paren == std::string::npos || paren + 2 >= line.size()) return a;
+  a.state = line[paren + 2];
+  std::ifstream sc("/proc/" + std::to_string(pid) + "/syscall");
+  std::string number, arg0;
+  if (sc >> number >> arg0 && number != "running") {
+    a.syscall = std::strtol(number.c_str(), nullptr, 10);
+    a.fd = std::strtol(arg0.c_str(), nullptr, 16);
+  }
+  return a;
+}
+
+std::vector<int> childrenOf(int pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::vector<int> pids;
+  int p;
+  while (in >> p) pids.push_back(p);
+  return pids;
+}
+
+// x86-64 and generic numbers of the calls a stage waits in on its pipes (read/write and their
+// vector forms, on stdin/stdout), and wait4 (a shell waiting for the stage's program).
+bool waitsOnItsPipes(const ProcessActivity& a) {
+#if defined(__x86_64__)
+  const bool reading = a.syscall == 0 || a.syscall == 19;  // read, readv
+  const bool writing = a.syscall == 1 || a.syscall == 20;  // write, writev
+#elif defined(__aarch64__)
+  const bool reading = a.syscall == 63 || a.syscall == 65;  // read, readv
+  const bool writing = a.syscall == 64 || a.syscall == 66;  // write, writev
+#else
+  const bool reading = false, writing = false;
+#endif
+  return (reading && a.fd == 0) || (writing && a.fd == 1);
+}
+
+bool isWait4(const ProcessActivity& a) {
+#if defined(__x86_64__)
+  return a.syscall == 61;
+#elif defined(__aarch64__)
+  return a.syscall == 260;
+#else
+  return false;
+#endif
+}
+
+// Why the process tree at pid does not answer, or empty when it waits on its pipes.
+// With stopped_only, only a stopped process counts.
+std::string notAnswering(int pid, bool stopped_only, int depth = 0) {
+  const ProcessActivity a = activityOf(pid);
+  if (a.state == 'T' || a.state == 't') return std::string("is stopped (state ") + a.state + ")";
+  if (a.state == '?' || a.state == 'Z' || a.state == 'X') return {};  // gone: culprit() names it
+  if (isWait4(a) && depth < 4) {  // sh -c STAGE: look at what it runs
+    for (int child : childrenOf(pid)) {
+      std::string why = notAnswering(child, stopped_only, depth + 1);
+      if (!why.empty()) return why;
+    }
+    return {};
+  }
+  if (stopped_only || waitsOnItsPipes(a)) return {};
+  if (a.syscall < 0) return a.state == 'R' ? "is busy (running, not reading or writing)" : "";
+  return "is blocked in system call " + std::to_string(a.syscall) +
+         ", not reading its input or writing its output";
 }
 
 }  // namespace
@@ -94,15 +185,17 @@ std::vector<std::string> pipelineStages(const std::string& command) {
 Controller::Controller(const std::string& command) {
   for (const std::string& s : pipelineStages(command)) stages_.push_back({s});
   int in[2], out[2];  // in: simulate -> first stage; out: last stage -> simulate
-  if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0)
+  if (!makePipe(in) || !makePipe(out))
     throw std::runtime_error(std::string("cannot make pipes: ") + std::strerror(errno));
+  // simulate's writes must never block past its --timeout: they wait in poll(2) (io::Writer).
+  ::fcntl(in[1], F_SETFL, ::fcntl(in[1], F_GETFL) | O_NONBLOCK);
   to_child_ = in[1];
   from_child_ = out[0];
   int stage_in = in[0];
   for (std::size_t i = 0; i < stages_.size(); ++i) {
     int next[2] = {-1, -1};
     const bool last = i + 1 == stages_.size();
-    if (!last && ::pipe2(next, O_CLOEXEC) != 0)
+    if (!last && !makePipe(next))
       throw std::runtime_error(std::string("cannot make pipes: ") + std::strerror(errno));
     const int stage_out = last ? out[1] : next[1];
     posix_spawn_file_actions_t actions;
@@ -134,8 +227,7 @@ Controller::Controller(const std::string& command) {
       // No destructor runs for a half-made Controller: stop the stages already started.
       closeInput();
       closeFd(from_child_);
-      terminate();
-      wait();
+      wait(0.0);
       throw ControllerStartError("cannot start '" + stages_[i].command + "': " + std::strerror(rc));
     }
     if (pgid_ < 0) pgid_ = stages_[i].pid;
@@ -145,7 +237,7 @@ Controller::Controller(const std::string& command) {
 Controller::~Controller() {
   closeInput();
   terminate();
-  wait();
+  wait(kStopWait);
   closeFd(from_child_);
 }
 
@@ -156,7 +248,10 @@ void Controller::closeInput() {
 void Controller::terminate() {
   bool running = false;
   for (const Stage& s : stages_) running = running || (s.pid > 0 && !s.exited);
-  if (pgid_ > 0 && running) ::kill(-pgid_, SIGTERM);
+  if (pgid_ > 0 && running) {
+    ::kill(-pgid_, SIGTERM);
+    ::kill(-pgid_, SIGCONT);  // a stopped process acts on SIGTERM only once continued
+  }
 }
 
 void Controller::reap(Stage& s, bool block) {
@@ -171,12 +266,7 @@ void Controller::reap(Stage& s, bool block) {
   s.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-int Controller::wait() {
-  for (Stage& s : stages_) reap(s, true);
-  return stages_.empty() ? 0 : stages_.back().status;
-}
-
-std::string Controller::culprit(double seconds) {
+void Controller::waitAll(double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (true) {
     bool all = true;
@@ -187,6 +277,36 @@ std::string Controller::culprit(double seconds) {
     if (all || std::chrono::steady_clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+int Controller::wait(double seconds) {
+  waitAll(seconds);
+  bool running = false;
+  for (const Stage& s : stages_) running = running || (s.pid > 0 && !s.exited);
+  if (running) {
+    terminate();
+    waitAll(kStopWait);
+    if (pgid_ > 0) ::kill(-pgid_, SIGKILL);  // a stage that ignores SIGTERM
+  }
+  for (Stage& s : stages_) reap(s, true);
+  return stages_.empty() ? 0 : stages_.back().status;
+}
+
+std::string Controller::stalled() const {
+  for (const bool stopped_only : {true, false}) {
+    for (std::size_t i = 0; i < stages_.size(); ++i) {
+      const Stage& s = stages_[i];
+      if (s.pid <= 0 || s.exited) continue;
+      const std::string why = notAnswering(s.pid, stopped_only);
+      if (!why.empty())
+        return "stage " + std::to_string(i + 1) + " (" + programOf(s.command) + ") " + why;
+    }
+  }
+  return {};
+}
+
+std::string Controller::culprit(double seconds) {
+  waitAll(seconds);
   // A stage run by sh -c shows a signal as the shell's status 128 + N.
   const Stage* blamed = nullptr;
   for (const Stage& s : stages_) {

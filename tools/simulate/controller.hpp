@@ -5,7 +5,12 @@
 // first stage's stdin and the last one's stdout connected to simulate (their stderr is
 // simulate's), all in one process group so that simulate can stop the whole pipeline. Running
 // the stages itself, not as one `sh -c CMD`, is what lets simulate say which stage died when
-// the loop breaks (issue 9: "a message naming the stage").
+// the loop breaks (issue 9: "a message naming the stage"), and which one stopped answering when
+// the loop stalls (stopped, or busy outside its pipes: found from /proc).
+//
+// The pipes are made 1 MiB deep where the system allows it (F_SETPIPE_SZ), so a tick's frames,
+// a map included, pass a stage in one write and one read instead of sixteen 64 KiB rounds.
+// simulate's own end of the first pipe is non-blocking: its writes wait in poll(2), with a limit.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,11 +39,16 @@ class Controller {
   int output() const { return from_child_; }  // read frames here (the last stage's stdout)
   // Closes the first stage's stdin: the pipeline sees the end of its input and finishes.
   void closeInput();
-  // Waits for every stage to exit; the last stage's exit status (128 + signal when killed),
-  // as a shell pipeline's.
-  int wait();
-  // SIGTERM to the pipeline's process group.
+  // Waits up to `seconds` for every stage to exit, then stops the rest (terminate, then
+  // SIGKILL); the last stage's exit status (128 + signal when killed), as a shell pipeline's.
+  int wait(double seconds);
+  // SIGTERM to the pipeline's process group, and SIGCONT so that a stopped stage gets it too.
   void terminate();
+  // After the loop stalled: the stage that stopped answering, e.g. "stage 4 (com-plan) is
+  // stopped (state T)": the first one stopped, else the first one neither waiting for its
+  // input nor for its output to drain (busy, or blocked elsewhere). Empty when every stage
+  // waits on a pipe (or /proc does not tell).
+  std::string stalled() const;
   // After the pipeline broke: waits up to `seconds` for the stages to exit and names the one
   // that broke it (killed by a signal, else failed with a status other than 0 or 74 — 74 is a
   // tool whose reader went away), e.g. "stage 4 (com-plan) was killed by signal 11
@@ -54,6 +64,7 @@ class Controller {
     bool signalled = false;
   };
   void reap(Stage& s, bool block);
+  void waitAll(double seconds);
 
   std::vector<Stage> stages_;
   int pgid_ = -1;

@@ -12,6 +12,7 @@
 // another seq, sends a malformed frame) or a malformed robot file, 66 an unreadable file,
 // 70 internal error, 74 output that can't be written.
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -50,6 +51,7 @@ struct Options {
   std::string record;
   bool hold = false;
   double timeout = 30.0;
+  int record_compression = 3;  // zstd level of the --record file; 0: uncompressed
 };
 
 // The end of a run, carried out of Tool's onStart as its exit status and one summary line
@@ -180,10 +182,16 @@ void run(tool::Tool& t, const Options& o) {
       throw tool::ToolError(tool::kExitIoError,
                             "--record: cannot create " + o.record + ": " + std::strerror(errno));
     to_record = std::make_unique<io::Writer>(record_fd, encoding);
+    if (o.record_compression > 0) to_record->compress(o.record_compression);
   }
   std::unique_ptr<FrameSource> from_pipeline;
   int input_fd = -1;
   if (pipe_mode) {
+    // A pipe on stdout (the mkfifo form's first stage) is made non-blocking, so that a stalled
+    // pipeline ends the run after --timeout; a file or terminal stays as it is.
+    struct stat st {};
+    const bool out_is_pipe = ::fstat(1, &st) == 0 && S_ISFIFO(st.st_mode);
+    if (out_is_pipe) ::fcntl(1, F_SETFL, ::fcntl(1, F_GETFL) | O_NONBLOCK);
     to_pipeline = std::make_unique<io::Writer>(1, encoding);
     input_fd = 0;
     if (!files.empty() && files[0] != "-") {
@@ -220,6 +228,33 @@ void run(tool::Tool& t, const Options& o) {
     }
     return message;
   };
+  const auto timeout = std::chrono::duration<double>(o.timeout);
+  // The first tick waits at least kStartupTimeout, reading and writing: the pipeline's
+  // processes are starting and building their models.
+  auto waitLimit = [&] { return sim.tick() == 0 ? std::max(timeout, kStartupTimeout) : timeout; };
+  // A pipeline that stopped answering: named when simulate runs its stages.
+  auto stalled = [&](std::string message) {
+    if (controller) {
+      const std::string who = controller->stalled();
+      if (!who.empty()) message += ": " + who;
+    } else {
+      message +=
+          " (a stage stopped answering; simulate cannot know which when the pipeline is not "
+          "its --controller)";
+    }
+    return message;
+  };
+  auto writeError = [&](const io::OutputError& e) {
+    if (e.timedOut()) {
+      std::string message =
+          stalled("the controller took none of tick " + std::to_string(sim.tick()) +
+                  "'s frames within " + fixed(waitLimit().count(), 1) + " s (--timeout)");
+      if (controller) controller->terminate();
+      return tool::ToolError(tool::kExitDataError, std::move(message));
+    }
+    return tool::ToolError(tool::kExitDataError, blame("the controller closed its input at tick " +
+                                                       std::to_string(sim.tick())));
+  };
   // A frame simulate made: to the pipeline (all of them, a controller needs every frame), and
   // to stdout and the record unless dropped.
   auto sent = [&](const io::Frame& f) {
@@ -228,10 +263,8 @@ void run(tool::Tool& t, const Options& o) {
         try {
           to_pipeline->write(f);
         } catch (const io::OutputError& e) {
-          if (pipe_mode) throw;
-          throw tool::ToolError(
-              tool::kExitDataError,
-              blame("the controller closed its input at tick " + std::to_string(sim.tick())));
+          if (pipe_mode && !e.timedOut()) throw;
+          throw writeError(e);
         }
       }
     }
@@ -251,16 +284,13 @@ void run(tool::Tool& t, const Options& o) {
       try {
         to_pipeline->flush();
       } catch (const io::OutputError& e) {
-        if (pipe_mode) throw;
-        throw tool::ToolError(
-            tool::kExitDataError,
-            blame("the controller closed its input at tick " + std::to_string(sim.tick())));
+        if (pipe_mode && !e.timedOut()) throw;
+        throw writeError(e);
       }
     }
     if (to_stdout) to_stdout->flush();
     if (to_record) to_record->flush();
   };
-  const auto timeout = std::chrono::duration<double>(o.timeout);
   auto protocolError = [&](const std::string& message) {
     if (controller) controller->terminate();
     return tool::ToolError(tool::kExitDataError, message);
@@ -277,6 +307,7 @@ void run(tool::Tool& t, const Options& o) {
   sent(scenarioEventFrame(builder, sim));
   io::Frame frame;
   while (true) {
+    if (to_pipeline) to_pipeline->setWaitLimit(waitLimit());
     for (const sim::SimEvent& e : pending) sent(eventFrame(builder, sim, e));
     if (sim.sensorDue()) {
       const auto t0 = Clock::now();
@@ -298,13 +329,12 @@ void run(tool::Tool& t, const Options& o) {
     } else {
       const std::uint64_t k = sim.tick();
       while (true) {
-        // The first tick waits at least kStartupTimeout: the pipeline's processes are starting
-        // and building their models.
-        const auto wait = k == 0 ? std::max(timeout, kStartupTimeout) : timeout;
+        const auto wait = waitLimit();
         const FrameSource::Status status = from_pipeline->next(frame, wait);
         if (status == FrameSource::Status::kTimeout)
-          throw protocolError("the controller sent no JointCommand for tick " + std::to_string(k) +
-                              " within " + fixed(wait.count(), 1) + " s (--timeout)");
+          throw protocolError(stalled("the controller sent no JointCommand for tick " +
+                                      std::to_string(k) + " within " + fixed(wait.count(), 1) +
+                                      " s (--timeout)"));
         if (status == FrameSource::Status::kEnd)
           throw protocolError(blame("the controller's output ended at tick " + std::to_string(k) +
                                     ", before its JointCommand"));
@@ -354,14 +384,21 @@ void run(tool::Tool& t, const Options& o) {
     }
   }
   if (controller) {
-    const int status = controller->wait();
+    const int status = controller->wait(timeout.count());
     if (status != 0)
       tool::diagnostic(t.name(),
                        "warning: the controller exited with status " + std::to_string(status));
   }
+  if (flags.timing) {
+    const io::Frame run_time = runTimeEventFrame(builder, sim, wall);
+    if (keep(run_time)) {
+      if (to_stdout) to_stdout->write(run_time);
+      if (to_record) to_record->write(run_time);
+    }
+  }
   if (to_stdout) to_stdout->flush();
   if (to_record) {
-    to_record->flush();
+    to_record->finish();
     to_record.reset();
     ::close(record_fd);
   }
@@ -398,6 +435,9 @@ int main(int argc, char** argv) {
   opts.add("--controller", o.controller,
            "Controller pipeline, run as sh -c CMD with its stdin and stdout wired to simulate");
   opts.add("--record", o.record, "Write every frame sent and received to this file");
+  opts.add("--record-compression", o.record_compression,
+           "zstd level of the --record file (1 fastest .. 19 smallest); 0 writes it uncompressed")
+      ->check(CLI::Range(0, 19));
   opts.flag("--hold", o.hold, "Hold the initial stance with a built-in joint PD; no controller");
   opts.add("--timeout", o.timeout,
            "Longest wait for the controller's JointCommand of a tick before giving up (the first "

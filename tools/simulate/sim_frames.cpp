@@ -1,5 +1,7 @@
 #include "sim_frames.hpp"
 
+#include <cstdio>
+
 #include <filesystem>
 
 #include "stride/report/scenario_info.hpp"
@@ -92,6 +94,16 @@ io::Frame eventFrame(io::FrameBuilder& b, const sim::Simulation& sim, const sim:
   const auto code = f.CreateString(e.code);
   const auto text = f.CreateString(e.text);
   return b.finish(fb::CreateEvent(f, level, code, text), header(sim));
+}
+
+io::Frame runTimeEventFrame(io::FrameBuilder& b, const sim::Simulation& sim, double wall) {
+  auto& f = b.fbb();
+  char text[96];
+  std::snprintf(text, sizeof text, "%.3f s simulated in %.3f s of wall-clock time", sim.time(),
+                wall);
+  const auto c = f.CreateString("run_time");
+  const auto t = f.CreateString(text);
+  return b.finish(fb::CreateEvent(f, fb::EventLevel::Info, c, t), header(sim, wall));
 }
 
 io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim) {

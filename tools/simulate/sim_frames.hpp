@@ -23,5 +23,8 @@ io::Frame eventFrame(io::FrameBuilder& b, const sim::Simulation& sim, const sim:
 // The Info Event "scenario" of tick 0 (lib/report/scenario_info.hpp): name, seed, duration,
 // goal and fall limits, so a record can be evaluated without its scenario file.
 io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim);
+// With --timing, the last frame of a run: the Info Event "run_time" whose compute_time is the
+// run's wall-clock time from the first frame to the end of the last tick (frames report: rtf).
+io::Frame runTimeEventFrame(io::FrameBuilder& b, const sim::Simulation& sim, double wall);
 
 }  // namespace stride::simulate
