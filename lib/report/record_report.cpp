@@ -120,6 +120,7 @@ struct RecordEvaluator::Impl {
   double vel_sq = 0.0, yaw_sq = 0.0;
   std::uint64_t vel_n = 0;
   StageTiming timing;
+  std::optional<double> run_wall_time;  // simulate's "run_time" Event (--timing), s
   std::vector<TickSample> series;
 
   void setModel(robot::RobotModel m) {
@@ -336,7 +337,14 @@ void RecordEvaluator::add(const io::Frame& f) {
   Impl& m = *impl_;
   // compute_time is only written with --timing (absent reads as 0; a timed frame never took
   // exactly 0 s).
-  if (f.root().compute_time() > 0.0) m.timing.add(f.source(), f.seq(), f.root().compute_time());
+  // simulate's "run_time" Event carries the run's wall-clock time, not a stage's compute.
+  const fb::Event* run_time = f.payload<fb::Event>();
+  if (run_time != nullptr && f.source() == "simulate" && run_time->code() != nullptr &&
+      run_time->code()->string_view() == "run_time") {
+    if (f.root().compute_time() > 0.0) m.run_wall_time = f.root().compute_time();
+  } else if (f.root().compute_time() > 0.0) {
+    m.timing.add(f.source(), f.seq(), f.root().compute_time());
+  }
   switch (f.type()) {
     case fb::Payload::RobotModel:
       if (!m.model_fixed) {
@@ -424,8 +432,9 @@ Report RecordEvaluator::finish() const {
   if (!m.timing.empty()) {
     r.stage_ms = m.timing.summary();
     const double total = m.timing.total();
-    if (total > 0.0) r.rtf = r.sim_time / total;
+    if (total > 0.0) r.compute_rtf = r.sim_time / total;
   }
+  if (m.run_wall_time) r.rtf = r.sim_time / *m.run_wall_time;
   return r;
 }
 

@@ -76,7 +76,8 @@ struct Report {
   std::optional<double> slip_max;         // m/s
   std::map<std::string, std::uint64_t> events;  // Event code -> count
   // Only for records with compute_time (--timing).
-  std::optional<double> rtf;                  // sim_time / compute time of all stages
+  std::optional<double> rtf;          // sim_time / the run's wall-clock time (simulate's run_time)
+  std::optional<double> compute_rtf;  // sim_time / compute time of all stages
   std::map<std::string, StageTime> stage_ms;  // per Frame.source
 };
 

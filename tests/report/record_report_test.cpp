@@ -344,14 +344,24 @@ TEST(RecordReport, TimingAndRealTimeFactor) {
     r.frames.push_back(r.b.finish(fb::CreateEventDirect(r.b.fbb(), fb::EventLevel::Info, "x"),
                                   {k / r.rate, static_cast<std::uint64_t>(k), "wbc-step", 0.004}));
   }
-  const Report rep = r.evaluate();
+  Report rep = r.evaluate();
   EXPECT_NEAR(rep.stage_ms.at("simulate").median_ms, 1.0, 1e-9);
   EXPECT_NEAR(rep.stage_ms.at("wbc-step").max_ms, 4.0, 1e-9);
-  // 1 s simulated with 101 ticks of 5 ms.
-  EXPECT_NEAR(*rep.rtf, 1.0 / (101 * 0.005), 1e-9);
+  // 1 s simulated with 101 ticks of 5 ms of compute; no run_time Event: no wall-clock rtf.
+  EXPECT_NEAR(*rep.compute_rtf, 1.0 / (101 * 0.005), 1e-9);
+  EXPECT_FALSE(rep.rtf.has_value());
+  // simulate's run_time Event: the wall-clock rtf, and its 2 s are no stage's compute.
+  r.frames.push_back(
+      r.b.finish(fb::CreateEventDirect(r.b.fbb(), fb::EventLevel::Info, "run_time", "2 s"),
+                 {1.0, 100, "simulate", 2.0}));
+  rep = r.evaluate();
+  EXPECT_NEAR(*rep.rtf, 1.0 / 2.0, 1e-9);
+  EXPECT_NEAR(rep.stage_ms.at("simulate").max_ms, 1.0, 1e-9);
+  EXPECT_NEAR(*rep.compute_rtf, 1.0 / (101 * 0.005), 1e-9);
   Record untimed;
   untimed.state(0, base, 0, Vector3::Zero(), stance(base));
   EXPECT_FALSE(untimed.evaluate().rtf.has_value());
+  EXPECT_FALSE(untimed.evaluate().compute_rtf.has_value());
   EXPECT_TRUE(untimed.evaluate().stage_ms.empty());
 }
 

@@ -75,6 +75,7 @@ TEST_F(ReportTool, TimingGivesStagesAndRealTimeFactor) {
   // Presence and sign only: tests never assert on wall-clock values.
   const ProcessResult r = sh("frames --json --timing report " + record() +
                              " | jq -e '(.rtf | type) == \"number\" and .rtf > 0 and "
+                             "(.compute_rtf | type) == \"number\" and .compute_rtf > 0 and "
                              "(.stage_ms.simulate.median | type) == \"number\" and "
                              ".stage_ms.simulate.max >= .stage_ms.simulate.median'");
   EXPECT_EQ(r.status, 0) << r.err;

@@ -103,6 +103,7 @@ std::string json(const report::Report& r, bool timing) {
   o += '}';
   if (timing) {
     field("rtf", r.rtf);
+    field("compute_rtf", r.compute_rtf);
     o += ",\"stage_ms\":{";
     first = true;
     for (const auto& [stage, t] : r.stage_ms) {
@@ -154,7 +155,9 @@ std::string table(const report::Report& r, bool timing) {
     events += (events.empty() ? "" : " ") + code + "=" + std::to_string(n);
   row("events", events.empty() ? "-" : events);
   if (timing) {
-    row("rtf", r.rtf ? text(r.rtf, "x", 2) : "- (no compute_time: record with --timing)");
+    row("rtf", r.rtf ? text(r.rtf, "x", 2) : "- (no run_time: record with simulate --timing)");
+    row("compute_rtf",
+        r.compute_rtf ? text(r.compute_rtf, "x", 2) : "- (no compute_time: record with --timing)");
     for (const auto& [stage, t] : r.stage_ms) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "median %.3f ms, max %.3f ms over %llu ticks", t.median_ms,
