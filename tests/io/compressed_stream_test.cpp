@@ -68,7 +68,10 @@ TEST(CompressedStream, DecompressesToThePlainStreamAndReadsTheSameFrames) {
     const auto read = test::decode(packed);
     ASSERT_EQ(read.size(), frames.size());
     for (std::size_t i = 0; i < frames.size(); ++i) {
-      EXPECT_EQ(test::bytesOf(read[i]), test::bytesOf(frames[i])) << i;
+      EXPECT_EQ(io::toJson(read[i].root()), io::toJson(frames[i].root())) << i;
+      if (enc == Encoding::Binary) {
+        EXPECT_EQ(test::bytesOf(read[i]), test::bytesOf(frames[i])) << i;
+      }
       EXPECT_EQ(read[i].index(), i);
     }
   }

@@ -145,9 +145,11 @@ TEST_F(ReportTool, PlotRecordWritesEveryPicture) {
   const fs::path out = dir_ / "plots";
   writeFootholds(dir_ / "footholds.strd");
   const fs::path rec = dir_ / "with-footholds.strd";
-  ASSERT_EQ(sh("cat " + record() + " " + (dir_ / "footholds.strd").string() + " > " + rec.string())
-                .status,
-            0);
+  // frames cat, not cat: the record is zstd-compressed, the footholds stream is plain.
+  ASSERT_EQ(
+      sh("frames cat " + record() + " " + (dir_ / "footholds.strd").string() + " > " + rec.string())
+          .status,
+      0);
   const ProcessResult r =
       sh(kSource + "/examples/plots/plot-record.sh " + rec.string() + " " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;

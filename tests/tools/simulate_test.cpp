@@ -8,6 +8,7 @@
 // scenario's name, seed, duration, goal and fall limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -107,8 +108,19 @@ TEST_F(Simulate, ControllerFollowsTheTickProtocol) {
   const test::ProcessResult r =
       test::runProcess({kSimulate, "--scenario", s, "--controller", kStub, "--record", record});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(readFile(record), r.out);  // stdout carries the record too
+  // stdout carries the record too; the record file is zstd-compressed (by default), the same
+  // frames byte for byte once read.
+  const std::string packed = readFile(record);
+  ASSERT_GE(packed.size(), 4u);
+  EXPECT_EQ(packed.substr(0, 4), std::string("\x28\xb5\x2f\xfd"));
   const std::vector<io::Frame> frames = framesOf(r.out);
+  const std::vector<io::Frame> recorded = framesOf(packed);
+  ASSERT_EQ(recorded.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_TRUE(std::equal(recorded[i].bytes().begin(), recorded[i].bytes().end(),
+                           frames[i].bytes().begin(), frames[i].bytes().end()))
+        << i;
+  }
   ASSERT_GT(frames.size(), 2u);
   EXPECT_EQ(frames[0].type(), fb::Payload::RobotModel);
   // Per tick k: simulate's frames (seq k) end with RobotState k, then the controller's
