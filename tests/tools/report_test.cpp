@@ -75,6 +75,7 @@ TEST_F(ReportTool, TimingGivesStagesAndRealTimeFactor) {
   // Presence and sign only: tests never assert on wall-clock values.
   const ProcessResult r = sh("frames --json --timing report " + record() +
                              " | jq -e '(.rtf | type) == \"number\" and .rtf > 0 and "
+                             "(.compute_rtf | type) == \"number\" and .compute_rtf > 0 and "
                              "(.stage_ms.simulate.median | type) == \"number\" and "
                              ".stage_ms.simulate.max >= .stage_ms.simulate.median'");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -144,9 +145,11 @@ TEST_F(ReportTool, PlotRecordWritesEveryPicture) {
   const fs::path out = dir_ / "plots";
   writeFootholds(dir_ / "footholds.strd");
   const fs::path rec = dir_ / "with-footholds.strd";
-  ASSERT_EQ(sh("cat " + record() + " " + (dir_ / "footholds.strd").string() + " > " + rec.string())
-                .status,
-            0);
+  // frames cat, not cat: the record is zstd-compressed, the footholds stream is plain.
+  ASSERT_EQ(
+      sh("frames cat " + record() + " " + (dir_ / "footholds.strd").string() + " > " + rec.string())
+          .status,
+      0);
   const ProcessResult r =
       sh(kSource + "/examples/plots/plot-record.sh " + rec.string() + " " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
