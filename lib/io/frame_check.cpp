@@ -294,6 +294,14 @@ std::string checkArraySizes(const fb::Frame& frame) {
       }
     }
   }
+  if (const auto* terrain = frame.payload_as_Terrain()) {
+    const std::uint64_t nodes = std::uint64_t{terrain->nx()} * terrain->ny();
+    const std::uint64_t n = terrain->heights() == nullptr ? 0 : terrain->heights()->size();
+    if (n != nodes) {
+      return "payload.heights has " + std::to_string(n) +
+             " values, nx * ny = " + std::to_string(nodes);
+    }
+  }
   if (const auto* cloud = frame.payload_as_PointCloud()) {
     if (cloud->points() != nullptr && cloud->points()->size() % 3 != 0) {
       return "payload.points has " + std::to_string(cloud->points()->size()) +

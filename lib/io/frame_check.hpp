@@ -4,8 +4,8 @@
 // embedded reflection schema: format version not newer than ours, a known payload type, every
 // float/double finite unless its field (or a field above it) is marked (nonfinite), enum
 // values named in their enum, strings valid UTF-8 (so every accepted frame prints as JSON),
-// and the array sizes the zero-copy views rely on (map layers of nx * ny cells, point clouds
-// of whole xyz triples).
+// and the array sizes the zero-copy views rely on (map layers of nx * ny cells, terrain heights
+// of nx * ny nodes, point clouds of whole xyz triples).
 #include <cstdint>
 #include <span>
 #include <string>

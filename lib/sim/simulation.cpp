@@ -237,6 +237,9 @@ Simulation::~Simulation() = default;
 const robot::RobotModel& Simulation::model() const {
   return *impl_->model;
 }
+const Heightfield& Simulation::heightfield() const {
+  return impl_->heightfield;
+}
 int Simulation::numJoints() const {
   return impl_->model->numJoints();
 }

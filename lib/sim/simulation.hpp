@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "stride/common/types.hpp"
+#include "stride/sim/heightfield.hpp"
 #include "stride/sim/joint_controller.hpp"
 #include "stride/sim/scenario.hpp"
 
@@ -71,6 +72,9 @@ class Simulation {
 
   const Scenario& scenario() const { return scenario_; }
   const robot::RobotModel& model() const;
+  // The sampled terrain the physics and the sensor share (the scenario's terrain.terrain is
+  // its analytic definition).
+  const Heightfield& heightfield() const;
   int numJoints() const;
 
   std::uint64_t tick() const { return tick_; }

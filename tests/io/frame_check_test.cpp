@@ -139,6 +139,11 @@ TEST(FrameCheck, ArraySizesOfTheZeroCopyViews) {
   std::vector<float> points(7, 0.0f);
   EXPECT_EQ(verdict(fbb2, fb::CreatePointCloudDirect(fbb2, nullptr, nullptr, nullptr, &points)),
             "payload.points has 7 values, not a multiple of 3 (x, y, z per point)");
+
+  flatbuffers::FlatBufferBuilder fbb3;
+  std::vector<float> heights(5, 0.0f);
+  EXPECT_EQ(verdict(fbb3, fb::CreateTerrainDirect(fbb3, 0.02, 3, 2, nullptr, &heights)),
+            "payload.heights has 5 values, nx * ny = 6");
 }
 
 TEST(FrameCheck, EnumValuesMustBeNamed) {

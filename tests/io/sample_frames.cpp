@@ -246,6 +246,23 @@ std::vector<fb::FrameT> sampleFrameObjects() {
     f.payload.Set(std::move(e));
     frames.push_back(std::move(f));
   }
+  {
+    fb::FrameT f = header(0, 0.0, "simulate");
+    fb::TerrainT t;
+    t.resolution = 0.01;
+    t.nx = 4;
+    t.ny = 3;
+    t.origin = std::make_unique<fb::Vec2>(-2.005, -1.5);
+    for (int i = 0; i < 12; ++i) t.heights.push_back(i < 6 ? 0.14f : -kTiny * i);
+    t.friction = 0.8;
+    auto region = std::make_unique<fb::FrictionRegionT>();
+    region->min = std::make_unique<fb::Vec2>(-2.0, -1.5);
+    region->max = std::make_unique<fb::Vec2>(-1.98, kSubnormal);
+    region->friction = 0.25;
+    t.friction_regions.push_back(std::move(region));
+    f.payload.Set(std::move(t));
+    frames.push_back(std::move(f));
+  }
   return frames;
 }
 

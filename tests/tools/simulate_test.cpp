@@ -5,7 +5,7 @@
 // controller that answers the wrong seq, closes, stalls or sends a short array stops the run
 // with exit 65 and a message saying so; a limp robot falls (exit 1); bad scenarios and flags
 // exit 64 or 66 naming the key or file. After RobotModel comes the Info Event "scenario" with the
-// scenario's name, seed, duration, goal and fall limits.
+// scenario's name, seed, duration, goal and fall limits, then the Terrain it simulates.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -87,6 +87,19 @@ TEST_F(Simulate, HoldCompletesAndSameSeedGivesSameBytes) {
   EXPECT_EQ(info->code()->str(), "scenario");
   EXPECT_EQ(info->text()->str(),
             "name=scenario seed=4 duration=0.3 fall_min_height=0.15 fall_max_tilt=1");
+  // Then the Terrain it simulates: the scenario's default terrain (8 m x 4 m around (2, 0) at
+  // 2 cm, flat at 0) node by node.
+  ASSERT_GE(frames.size(), 3u);
+  const fb::Terrain* terrain = frames[2].payload<fb::Terrain>();
+  ASSERT_NE(terrain, nullptr);
+  EXPECT_EQ(frames[2].seq(), 0u);
+  EXPECT_DOUBLE_EQ(terrain->resolution(), 0.02);
+  EXPECT_EQ(terrain->nx(), 401u);
+  EXPECT_EQ(terrain->ny(), 201u);
+  EXPECT_NEAR(terrain->origin()->x(), -2.0, 1e-12);
+  EXPECT_NEAR(terrain->origin()->y(), -2.0, 1e-12);
+  ASSERT_EQ(terrain->heights()->size(), 401u * 201u);
+  for (float h : *terrain->heights()) ASSERT_EQ(h, 0.0f);
   int states = 0, clouds = 0;
   for (const io::Frame& f : frames) {
     states += f.type() == fb::Payload::RobotState;
@@ -97,6 +110,40 @@ TEST_F(Simulate, HoldCompletesAndSameSeedGivesSameBytes) {
   EXPECT_EQ(clouds, 7);
   EXPECT_EQ(frames.back().type(), fb::Payload::RobotState);
   EXPECT_EQ(frames.back().seq(), 120u);
+}
+
+// The Terrain frame is the sampled heightfield node by node (a vertical edge: the node at the
+// edge takes the upper side) and the friction regions clipped to the grid.
+TEST_F(Simulate, TerrainFrameHoldsTheHeightfieldAndFrictionRegions) {
+  const std::string s = scenario(
+      "duration: 0.01\nsensor: {enabled: false}\n"
+      "terrain:\n  center: [0.5, 0.0]\n  size: [2.0, 1.0]\n  resolution: 0.05\n"
+      "  friction: 0.7\n  features: [{step: {x: 1.0, height: 0.14}}]\n"
+      "  friction_regions: [{region: {x: [1.0, .inf], y: [-0.25, 0.25]}, friction: 0.3},\n"
+      "                     {region: {x: [5, 6]}, friction: 0.1}]\n");
+  const test::ProcessResult r = test::runProcess({kSimulate, "--scenario", s, "--hold"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<io::Frame> frames = framesOf(r.out);
+  ASSERT_GE(frames.size(), 3u);
+  const fb::Terrain* t = frames[2].payload<fb::Terrain>();
+  ASSERT_NE(t, nullptr);
+  ASSERT_EQ(t->nx(), 41u);
+  ASSERT_EQ(t->ny(), 21u);
+  EXPECT_NEAR(t->origin()->x(), -0.5, 1e-12);
+  EXPECT_NEAR(t->origin()->y(), -0.5, 1e-12);
+  for (std::uint32_t iy = 0; iy < t->ny(); ++iy) {
+    for (std::uint32_t ix = 0; ix < t->nx(); ++ix) {
+      ASSERT_EQ(t->heights()->Get(ix + t->nx() * iy), ix >= 30 ? 0.14f : 0.0f) << ix << " " << iy;
+    }
+  }
+  EXPECT_DOUBLE_EQ(t->friction(), 0.7);
+  ASSERT_EQ(t->friction_regions()->size(), 1u);  // the second one misses the grid
+  const fb::FrictionRegion* region = t->friction_regions()->Get(0);
+  EXPECT_DOUBLE_EQ(region->friction(), 0.3);
+  EXPECT_NEAR(region->min()->x(), 1.0, 1e-12);
+  EXPECT_NEAR(region->max()->x(), 1.5, 1e-12);  // the unbounded side, clipped
+  EXPECT_NEAR(region->min()->y(), -0.25, 1e-12);
+  EXPECT_NEAR(region->max()->y(), 0.25, 1e-12);
 }
 
 TEST_F(Simulate, ControllerFollowsTheTickProtocol) {

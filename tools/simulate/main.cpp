@@ -1,7 +1,8 @@
-// simulate: the Bullet closed-loop simulator. It reads a scenario, writes RobotModel and then,
-// tick by tick, the tick's frames (Event, PointCloud when the sensor fires, VelocityCommand
-// when the command changes) ending with RobotState seq = k, and advances only when it has read
-// JointCommand seq = k (the tick protocol, formats/README.md). Three ways to close the loop:
+// simulate: the Bullet closed-loop simulator. It reads a scenario, writes RobotModel, the
+// scenario Event and the Terrain and then, tick by tick, the tick's frames (Event, PointCloud
+// when the sensor fires, VelocityCommand when the command changes) ending with RobotState
+// seq = k, and advances only when it has read JointCommand seq = k (the tick protocol,
+// formats/README.md). Three ways to close the loop:
 //
 //   --controller 'CMD'   spawns sh -c CMD, writes to its stdin, reads its stdout
 //   (default)            writes to stdout, reads JointCommands from stdin or FILE (a fifo)
@@ -275,6 +276,7 @@ void run(tool::Tool& t, const Options& o) {
   std::vector<sim::SimEvent> pending;
   sent(robotModelFrame(builder, sim));
   sent(scenarioEventFrame(builder, sim));
+  sent(terrainFrame(builder, sim));
   io::Frame frame;
   while (true) {
     for (const sim::SimEvent& e : pending) sent(eventFrame(builder, sim, e));

@@ -1,5 +1,6 @@
 #include "sim_frames.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "stride/report/scenario_info.hpp"
@@ -110,6 +111,29 @@ io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim) {
   const auto code = f.CreateString(report::kScenarioEventCode);
   const auto text = f.CreateString(report::formatScenarioEvent(info));
   return b.finish(fb::CreateEvent(f, fb::EventLevel::Info, code, text), header(sim));
+}
+
+io::Frame terrainFrame(io::FrameBuilder& b, const sim::Simulation& sim) {
+  const sim::Heightfield& h = sim.heightfield();
+  const sim::HeightfieldGeometry& g = h.geometry();
+  const sim::Terrain& terrain = sim.scenario().terrain.terrain;
+  auto& f = b.fbb();
+  std::vector<flatbuffers::Offset<fb::FrictionRegion>> regions;
+  for (const sim::FrictionRegion& r : terrain.frictionRegions()) {
+    // Scenario regions may be unbounded; the wire holds finite numbers only.
+    const fb::Vec2 lo(std::max(r.region.x_min, g.origin.x()),
+                      std::max(r.region.y_min, g.origin.y()));
+    const fb::Vec2 hi(std::min(r.region.x_max, g.xMax()), std::min(r.region.y_max, g.yMax()));
+    if (lo.x() >= hi.x() || lo.y() >= hi.y()) continue;
+    regions.push_back(fb::CreateFrictionRegion(f, &lo, &hi, r.friction));
+  }
+  const fb::Vec2 origin(g.origin.x(), g.origin.y());
+  const auto heights = f.CreateVector(h.heights().data(), h.heights().size());
+  const auto regions_v = f.CreateVector(regions);
+  const auto payload = fb::CreateTerrain(f, g.resolution, static_cast<std::uint32_t>(g.nx),
+                                         static_cast<std::uint32_t>(g.ny), &origin, heights,
+                                         terrain.defaultFriction(), regions_v);
+  return b.finish(payload, header(sim));
 }
 
 }  // namespace stride::simulate

@@ -23,5 +23,8 @@ io::Frame eventFrame(io::FrameBuilder& b, const sim::Simulation& sim, const sim:
 // The Info Event "scenario" of tick 0 (lib/report/scenario_info.hpp): name, seed, duration,
 // goal and fall limits, so a record can be evaluated without its scenario file.
 io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim);
+// The Terrain of tick 0: the heightfield the physics and the sensor share, at full resolution,
+// and the friction regions clipped to it.
+io::Frame terrainFrame(io::FrameBuilder& b, const sim::Simulation& sim);
 
 }  // namespace stride::simulate
