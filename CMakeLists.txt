@@ -86,6 +86,7 @@ set(STRIDE_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 
 add_subdirectory(formats)
 add_subdirectory(lib)
+add_subdirectory(lib/python)
 if(STRIDE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -21,6 +21,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   # tools around the streams
   parallel gnuplot-nox jq man-db groff-base python3
+  # looking at a run (issue 19)
+  python3-flatbuffers python3-numpy python3-zstandard  # lib/python/stride (Debian's python3)
+  python3-matplotlib       # examples/python: the thesis' figures from Python
 )
 
 missing=()

@@ -50,7 +50,9 @@ foreach(dir IN LISTS test_dirs)
     continue()
   endif()
   # tests/<module> only when that module is built; tests/tools only with the tools.
-  if(NOT name STREQUAL "tools" AND NOT name IN_LIST STRIDE_MODULES AND EXISTS ${CMAKE_SOURCE_DIR}/lib/${name})
+  # (lib/python is not a module of libstride: tests/python follows the Python reader.)
+  if(NOT name STREQUAL "tools" AND NOT name STREQUAL "python" AND NOT name IN_LIST STRIDE_MODULES
+     AND EXISTS ${CMAKE_SOURCE_DIR}/lib/${name})
     continue()
   endif()
   if(name STREQUAL "tools" AND NOT STRIDE_BUILD_TOOLS)
