@@ -19,7 +19,7 @@ option(STRIDE_BUILD_TOOLS "Build the tools in tools/" ON)
 # The lib/ modules built into libstride, in dependency order. A developer working on one stage
 # may configure a subset (-DSTRIDE_MODULES="common;qp" -DSTRIDE_BUILD_TOOLS=OFF); tests/<module>
 # and tests/bench/<module> follow the same list.
-set(STRIDE_MODULES "common;io;robot;qp;map;gait;foothold;motion;wbc;sim;report" CACHE STRING
+set(STRIDE_MODULES "common;io;robot;qp;map;gait;foothold;motion;wbc;sim;report;viz" CACHE STRING
     "lib/ modules to build")
 
 include(GNUInstallDirs)

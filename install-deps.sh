@@ -21,9 +21,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   # tools around the streams
   parallel gnuplot-nox jq man-db groff-base python3
-  # looking at a run (issue 19)
+  # looking at a run (issue 19): MCAP chunks, the Python reader, frames view, its browser test
+  libzstd-dev liblz4-dev   # frames mcap: zstd/lz4-compressed chunks
   python3-flatbuffers python3-numpy python3-zstandard  # lib/python/stride (Debian's python3)
   python3-matplotlib       # examples/python: the thesis' figures from Python
+  libjs-three              # frames view: three.js r111, inlined into the page
+  chromium                 # the frames view test (headless, driven by playwright-core)
 )
 
 missing=()

@@ -7,7 +7,7 @@ endif()
 
 # The lib/ modules each tool needs besides common and io: a subset build (STRIDE_MODULES) skips
 # the tools whose modules it lacks instead of failing to link them.
-set(tool_modules_frames robot report)
+set(tool_modules_frames robot report viz)
 set(tool_modules_simulate robot sim report)
 set(tool_modules_map-fuse robot map)
 set(tool_modules_map-score map)

@@ -20,6 +20,10 @@ std::string_view schemaText() {
   return {formats::kSchemaText, formats::kSchemaTextSize};
 }
 
+std::span<const std::uint8_t> schemaBinary() {
+  return {formats::kSchemaBfbs, formats::kSchemaBfbsSize};
+}
+
 const reflection::Schema& reflectionSchema() {
   return SchemaIndex::get().schema();
 }

@@ -5,6 +5,7 @@
 // on first use, and read-only afterwards.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,9 @@ inline constexpr std::size_t kMaxFrameSizeCeiling = 0x7fffffff;
 // The schema text, NUL-terminated, and the verified reflection schema.
 std::string_view schemaText();
 const reflection::Schema& reflectionSchema();
+// The reflection schema's bytes (`flatc --binary --schema` of formats/frame.fbs), e.g. for an
+// MCAP Schema record.
+std::span<const std::uint8_t> schemaBinary();
 
 // Payload names as written in JSON ("RobotState"); NONE has the name "NONE".
 std::string_view payloadName(fb::Payload type);

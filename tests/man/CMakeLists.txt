@@ -8,7 +8,7 @@ endforeach()
 
 # Every option a tool's --help prints is documented in its page (style.md: PDAL's hand-copied
 # page lost three options). Subcommands per tool are listed here.
-set(frames_subcommands cat select stats csv report make "make VelocityCommand" "make Event"
+set(frames_subcommands cat select stats csv report mcap view make "make VelocityCommand" "make Event"
     "make RobotModel")
 foreach(tool IN ITEMS frames simulate map-fuse map-score footholds com-plan wbc-step)
   if(TARGET ${tool} AND EXISTS ${CMAKE_SOURCE_DIR}/man/man1/${tool}.1)

@@ -351,6 +351,57 @@ TEST(FramesMake, VelocityCommandAndEvent) {
   EXPECT_NE(r.err.find("NaN at payload.v_x"), std::string::npos) << r.err;
 }
 
+// The sample frames without their RobotModel (its URDF is a stub lib/robot rejects).
+std::string withoutRobotModel() {
+  std::vector<io::Frame> frames;
+  for (const io::Frame& f : test::sampleFrames())
+    if (f.type() != fb::Payload::RobotModel) frames.push_back(f);
+  return binaryStream(frames);
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// frames mcap and frames view: exit statuses and the file's frame; the MCAP reader and the
+// browser check the contents (tests/viz).
+TEST(FramesExport, McapAndViewWriteTheirFilesAndKeepTheContracts) {
+  const std::string dir = ::testing::TempDir();
+  const std::string mcap = dir + "/frames_test.mcap", html = dir + "/frames_test.html";
+  ProcessResult r = frames({"mcap", "-o", mcap}, withoutRobotModel());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string magic("\x89MCAP0\r\n", 8);
+  const std::string file = readAll(mcap);
+  ASSERT_GT(file.size(), 16u);
+  EXPECT_EQ(file.substr(0, 8), magic);
+  EXPECT_EQ(file.substr(file.size() - 8), magic);
+  r = frames({"view", "-o", html}, withoutRobotModel());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string page = readAll(html);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("window.strideView"), std::string::npos);
+  EXPECT_NE(page.find("OrbitControls"), std::string::npos);  // three.js inlined
+
+  for (const char* sub : {"mcap", "view"}) {
+    const std::string out = std::string(sub) == "mcap" ? mcap : html;
+    // A robot model lib/robot rejects is malformed input, named by type and index.
+    r = frames({sub, "-o", out}, binaryStream(test::sampleFrames()));
+    EXPECT_EQ(r.status, 65) << sub;
+    ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("frames: RobotModel frame ", 0), 0u) << r.err;
+    const std::string one = binaryStream({test::sampleFrames()[1]});
+    expectMalformed(frames({sub, "-o", out}, one + one.substr(0, 16)), 1, one.size(),
+                    "truncated frame");
+    EXPECT_EQ(frames({sub}, one).status, 64) << sub;  // -o is required
+    EXPECT_EQ(frames({sub, "-o", "/nonexistent/dir/out"}, one).status, 74) << sub;
+  }
+  r = frames({"view", "-o", html, "--three", "/nonexistent"}, withoutRobotModel());
+  EXPECT_EQ(r.status, 66);
+  EXPECT_NE(r.err.find("libjs-three"), std::string::npos) << r.err;
+  EXPECT_EQ(frames({"mcap", "-o", mcap, "--compression", "brotli"}).status, 64);
+}
+
 TEST(FramesHelp, HelpVersionAndOptionTable) {
   ProcessResult r = frames({"--help"});
   EXPECT_EQ(r.status, 0);

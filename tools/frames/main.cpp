@@ -10,5 +10,7 @@ int main(int argc, char** argv) {
   stride::frames::addCsv(t);
   stride::frames::addMake(t);
   stride::frames::addReport(t);
+  stride::frames::addMcap(t);
+  stride::frames::addView(t);
   return t.run(argc, argv);
 }
