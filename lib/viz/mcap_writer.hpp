@@ -20,7 +20,7 @@ enum class McapCompression { kNone, kZstd, kLz4 };
 struct McapOptions {
   McapCompression compression = McapCompression::kZstd;
   std::size_t chunk_size = std::size_t{4} << 20;  // uncompressed bytes before a chunk is closed
-  int zstd_level = 3;
+  int zstd_level = 1;  // the frames are mostly float noise: higher levels cost time, not bytes
   std::string profile;  // the Header's profile ("" = none)
   std::string library = "stride";
 };
