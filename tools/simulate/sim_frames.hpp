@@ -26,5 +26,8 @@ io::Frame scenarioEventFrame(io::FrameBuilder& b, const sim::Simulation& sim);
 // With --timing, the last frame of a run: the Info Event "run_time" whose compute_time is the
 // run's wall-clock time from the first frame to the end of the last tick (frames report: rtf).
 io::Frame runTimeEventFrame(io::FrameBuilder& b, const sim::Simulation& sim, double wall);
+// The Terrain of tick 0: the heightfield the physics and the sensor share, at full resolution,
+// and the friction regions clipped to it.
+io::Frame terrainFrame(io::FrameBuilder& b, const sim::Simulation& sim);
 
 }  // namespace stride::simulate
