@@ -24,7 +24,7 @@ packages=(
   # tools around the streams
   parallel gnuplot-nox jq man-db groff-base python3
   # looking at a run (issue 19): MCAP chunks, the Python reader, frames view, its browser test
-  libzstd-dev liblz4-dev   # frames mcap: zstd/lz4-compressed chunks
+  liblz4-dev               # frames mcap: lz4-compressed chunks (zstd: libzstd-dev above)
   python3-flatbuffers python3-numpy python3-zstandard  # lib/python/stride (Debian's python3)
   python3-matplotlib       # examples/python: the thesis' figures from Python
   libjs-three              # frames view: three.js r111, inlined into the page

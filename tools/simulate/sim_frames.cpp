@@ -1,8 +1,7 @@
 #include "sim_frames.hpp"
 
-#include <cstdio>
-
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "stride/report/scenario_info.hpp"
