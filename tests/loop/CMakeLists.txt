@@ -1,6 +1,27 @@
 # Closed-loop tests: simulate with a controller pipeline on example scenarios, checked on
 # frames report --json (no fall, hip-to-foot limits, distance, velocity tracking, optionally the
 # scenario's success; never time). run_loop.cmake documents the checks.
+# The checks themselves (no simulation): a complete report passes, and a report whose
+# distance, vel_rms or fell is null fails, naming the value (string(JSON ... GET) alone reads a
+# null as "", which passed every comparison).
+set(good_report [=[{"success": true, "fell": false, "distance": 3.2, "vel_rms": 0.05, "hip_foot_violations": 0}]=])
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/check-good.json "${good_report}")
+add_test(NAME stride_loop_checks_pass
+  COMMAND ${CMAKE_COMMAND} -DREPORT_JSON=${CMAKE_CURRENT_BINARY_DIR}/check-good.json
+    -DSCENARIO=check -DMIN_DISTANCE=3.0 -DMAX_VEL_RMS=0.1 -DREQUIRE_SUCCESS=ON
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
+foreach(key distance vel_rms fell success)
+  string(JSON null_report SET "${good_report}" ${key} null)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/check-null-${key}.json "${null_report}")
+  add_test(NAME stride_loop_checks_reject_null_${key}
+    COMMAND ${CMAKE_COMMAND} -DREPORT_JSON=${CMAKE_CURRENT_BINARY_DIR}/check-null-${key}.json
+      -DSCENARIO=check -DMIN_DISTANCE=3.0 -DMAX_VEL_RMS=0.1 -DREQUIRE_SUCCESS=ON
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_loop.cmake)
+  # Fails (exit 1) with the reason; the regular expression makes it a pass only for that reason.
+  set_tests_properties(stride_loop_checks_reject_null_${key} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${key} is NULL, not")
+endforeach()
+
 if(NOT (TARGET simulate AND TARGET map-fuse AND TARGET map-score AND TARGET wbc-step
         AND TARGET com-plan AND TARGET footholds AND TARGET frames))
   return()
