@@ -8,6 +8,9 @@
 # Usage: sweep.sh [options]
 #   --scenarios 'A.yaml B.yaml'  scenario files (default: examples/scenarios/step-14cm.yaml)
 #   --seeds N                    seeds 1..N (default 10), or --seed-list '3 7 11'
+#   --runs FILE                  instead of --scenarios and seeds: the runs, one per line,
+#                                SCENARIO<TAB>SEED (a scenario per seed, e.g. the terrain
+#                                suite's; lines starting with # are comments)
 #   --params FILE                parameter sets, one per line: NAME<TAB>CONTROLLER (lines
 #                                starting with # are comments); default one set "default"
 #                                with the full loop 'map-fuse | map-score | footholds |
@@ -58,6 +61,7 @@ fi
 scenarios="$here/scenarios/step-14cm.yaml"
 seeds=""
 nseeds=10
+runs=""
 params=""
 controller=""
 jobs=()
@@ -70,6 +74,7 @@ while [ $# -gt 0 ]; do
     --scenarios) scenarios=$2; shift 2 ;;
     --seeds) nseeds=$2; shift 2 ;;
     --seed-list) seeds=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
     --params) params=$2; shift 2 ;;
     --controller) controller=$2; shift 2 ;;
     --hold) SWEEP_HOLD=1; shift ;;
@@ -107,15 +112,27 @@ mkdir -p "$out/runs"
 out=$(cd "$out" && pwd)
 jobs_file="$out/runs.tsv"
 : > "$jobs_file"
-for s in $scenarios; do
+pairs=$(mktemp)
+trap 'rm -f "$sets" "$pairs"' EXIT
+if [ -n "$runs" ]; then
+  [ -r "$runs" ] || { echo "sweep.sh: cannot read $runs" >&2; exit 66; }
+  grep -v '^[[:space:]]*\(#\|$\)' "$runs" > "$pairs" || true
+  if awk -F '\t' 'NF != 2 || $2 !~ /^[0-9]+$/ { bad = 1 } END { exit !bad }' "$pairs"; then
+    echo "sweep.sh: $runs: each line must be SCENARIO<TAB>SEED" >&2
+    exit 64
+  fi
+else
+  for s in $scenarios; do
+    for n in $seeds; do printf '%s\t%s\n' "$s" "$n" >> "$pairs"; done
+  done
+fi
+while IFS=$'\t' read -r s n; do
   [ -r "$s" ] || { echo "sweep.sh: cannot read scenario $s" >&2; exit 66; }
   s=$(cd "$(dirname "$s")" && pwd)/$(basename "$s")
-  for n in $seeds; do
-    while IFS=$'\t' read -r name cmd; do
-      printf '%s\t%s\t%s\t%s\n' "$s" "$n" "$name" "$cmd" >> "$jobs_file"
-    done < "$sets"
-  done
-done
+  while IFS=$'\t' read -r name cmd; do
+    printf '%s\t%s\t%s\t%s\n' "$s" "$n" "$name" "$cmd" >> "$jobs_file"
+  done < "$sets"
+done < "$pairs"
 if [ -n "$dry" ]; then
   cat "$jobs_file"
   exit 0
