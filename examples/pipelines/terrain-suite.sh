@@ -171,6 +171,6 @@ plot "$data" using 1:2:(0.5):(0.5):3 with boxxyerror fillcolor palette fillstyle
      "" using 1:2:4 with labels font ",9" notitle
 PLOT
 done
-echo "terrain-suite.sh: $out/suite.csv, $out/success.md, $out/heatmap.png" >&2
+echo "terrain-suite.sh: $out/suite.csv, $out/success.md, $(cd "$out" && ls heatmap*.png | tr "\n" " ")" >&2
 missing=$(jq -rs 'map(select(.report == null)) | length' "$out/runs.jsonl")
 [ "$missing" -eq 0 ] || { echo "terrain-suite.sh: $missing runs without a report" >&2; exit 1; }
