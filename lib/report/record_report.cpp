@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <stdexcept>
 
+#include "stride/motion/euler_zyx.hpp"
+#include "stride/motion/torso_control.hpp"
+#include "stride/motion/zmp_constraint.hpp"
 #include "stride/report/support_margin.hpp"
+#include "stride/robot/configuration.hpp"
 #include "stride/robot/kinematics.hpp"
 #include "stride/robot/urdf_loader.hpp"
 
@@ -20,8 +25,7 @@ constexpr double kEndTolerance = 1e-3;  // s
 
 struct Polygon {
   double start = 0.0, end = 0.0;  // s
-  std::vector<Position> xy;       // vertices, W (m)
-  double z = 0.0;                 // mean vertex height, m
+  std::vector<Vector3> vertices;  // W (m)
 };
 
 std::vector<Polygon> polygons(
@@ -34,25 +38,16 @@ std::vector<Polygon> polygons(
       p.start = s->interval()->start();
       p.end = s->interval()->end();
     }
-    if (s->vertices() != nullptr) {
-      for (const fb::Vec3* vert : *s->vertices()) {
-        p.xy.emplace_back(vert->x(), vert->y());
-        p.z += vert->z();
-      }
-      if (!p.xy.empty()) p.z /= static_cast<double>(p.xy.size());
-    }
+    if (s->vertices() != nullptr)
+      for (const fb::Vec3* vert : *s->vertices())
+        p.vertices.emplace_back(vert->x(), vert->y(), vert->z());
     out.push_back(std::move(p));
   }
   return out;
 }
 
-const Polygon* polygonAt(const std::vector<Polygon>& ps, double t) {
-  for (const Polygon& p : ps)
-    if (p.start <= t && t <= p.end) return &p;
-  return nullptr;
-}
-
-// The CoM part (dimensions 0-2) of a MotionPlan trajectory, evaluated at a time.
+// The MotionPlan's trajectory (CoM position, then yaw, pitch, roll when it has 6 dimensions),
+// evaluated at a time.
 struct Trajectory {
   struct Segment {
     double start = 0.0, duration = 0.0;
@@ -62,28 +57,96 @@ struct Trajectory {
   int degree = 0;
   std::vector<Segment> segments;
 
-  // Position and acceleration of the first three coordinates at t; false outside the plan.
-  bool evaluate(double t, Vector3& p, Vector3& a) const {
+  double start() const { return segments.empty() ? 0.0 : segments.front().start; }
+  double end() const {
+    return segments.empty() ? 0.0 : segments.back().start + segments.back().duration;
+  }
+  // Position, velocity and acceleration of the first min(6, dimensions) coordinates at t
+  // (the others zero); false outside the plan or for fewer than 3 dimensions.
+  bool evaluate(double t, motion::MotionState& s) const {
     if (dimensions < 3) return false;
-    for (const Segment& s : segments) {
-      if (t < s.start || t > s.start + s.duration) continue;
-      const double tau = t - s.start;
-      for (int d = 0; d < 3; ++d) {
-        double pos = 0.0, acc = 0.0;
+    s = motion::MotionState{};
+    for (const Segment& seg : segments) {
+      if (t < seg.start || t > seg.start + seg.duration) continue;
+      const double tau = t - seg.start;
+      for (int d = 0; d < std::min(dimensions, 6); ++d) {
+        double pos = 0.0, vel = 0.0, acc = 0.0;
         for (int j = 0; j <= degree; ++j) {
-          const double c = s.coefficients[d * (degree + 1) + j];
+          const double c = seg.coefficients[d * (degree + 1) + j];
           const int power = degree - j;  // highest power first (Eq. 4.3)
           pos += c * std::pow(tau, power);
+          if (power >= 1) vel += c * power * std::pow(tau, power - 1);
           if (power >= 2) acc += c * power * (power - 1) * std::pow(tau, power - 2);
         }
-        p(d) = pos;
-        a(d) = acc;
+        s.position(d) = pos;
+        s.velocity(d) = vel;
+        s.acceleration(d) = acc;
       }
       return true;
     }
     return false;
   }
 };
+
+// The signed margin of a point against a support polygon seen along the support plane's normal:
+// both projected onto the plane, in an orthonormal basis of it (x of W projected first).
+std::optional<double> marginInPlane(const Vector3& p, const std::vector<Vector3>& vertices,
+                                    const motion::SupportPlane& plane) {
+  const Vector3& n = plane.normal;
+  Vector3 t1 = Vector3::UnitX() - n * n.x();
+  if (t1.norm() < 1e-6) t1 = Vector3::UnitY() - n * n.y();
+  t1.normalize();
+  const Vector3 t2 = n.cross(t1);
+  auto in_plane = [&](const Vector3& v) {
+    const Vector3 r = v - plane.origin;
+    return Position(r.dot(t1), r.dot(t2));
+  };
+  std::vector<Position> xy;
+  xy.reserve(vertices.size());
+  for (const Vector3& v : vertices) xy.push_back(in_plane(v));
+  return supportMargin(in_plane(p), xy);
+}
+
+// The least-squares plane (Eq. 4.2) through points, its origin at the centroid of `at`.
+motion::SupportPlane supportPlane(const std::vector<Vector3>& points,
+                                  const std::vector<Vector3>& at) {
+  motion::SupportPlane plane;
+  if (points.size() >= 3) plane.normal = motion::fitPlane(points).normal();
+  plane.origin.setZero();
+  for (const Vector3& v : at) plane.origin += v;
+  if (!at.empty()) plane.origin /= static_cast<double>(at.size());
+  return plane;
+}
+
+// L-dot of the base's rotation with the composite inertia (Eq. 4.20 as com-plan models it):
+// L_W = R I_B omega_B, so L-dot_W = R (I_B omega-dot_B + omega_B x I_B omega_B).
+Vector3 angularMomentumRateOf(const Matrix3& w_R_b, const Matrix3& I_b, const Vector3& w_omega,
+                              const Vector3& w_omega_dot) {
+  const Vector3 omega_b = w_R_b.transpose() * w_omega;
+  // d/dt (R^T omega_W) = R^T omega-dot_W - R^T (omega_W x omega_W) = R^T omega-dot_W.
+  const Vector3 omega_dot_b = w_R_b.transpose() * w_omega_dot;
+  return w_R_b * (I_b * omega_dot_b + omega_b.cross(I_b * omega_b));
+}
+
+// The robot's mass and composite inertia about its centre of mass in the base frame at the
+// nominal stance: the model com-plan's optimization uses (tools/com-plan robotGeometry), so
+// the report's ZMP is the planner's.
+void compositeInertia(const robot::RobotModel& model, double& mass, Matrix3& I_b) {
+  robot::KinematicsWorkspace kin(model);
+  robot::computeForwardKinematics(model, kin, robot::nominalConfiguration(model));
+  const Vector3 com = robot::getCenterOfMassWorld(model, kin);
+  Matrix3 I = Matrix3::Zero();
+  mass = 0.0;
+  for (int i = 0; i < model.numBodies(); ++i) {
+    const robot::Body& b = model.body(i);
+    const Matrix3& R = kin.w_R_b[i];
+    const Vector3 r = kin.w_p_b[i] + R * b.com - com;
+    I += R * b.I_com * R.transpose() +
+         b.mass * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose());
+    mass += b.mass;
+  }
+  I_b = kin.w_R_b[0].transpose() * I * kin.w_R_b[0];
+}
 
 Vector3 vec(const fb::Vec3* v) {
   return v == nullptr ? Vector3::Zero() : Vector3(v->x(), v->y(), v->z());
@@ -96,21 +159,31 @@ struct RecordEvaluator::Impl {
   std::optional<robot::RobotModel> model;
   bool model_fixed = false;
   std::unique_ptr<robot::KinematicsWorkspace> kin;
-  VectorX q;
+  VectorX q, u;
 
   std::optional<ScenarioInfo> scenario_event;
 
   bool has_command = false;
   double cmd_stamp = 0.0, cmd_vx = 0.0, cmd_vy = 0.0, cmd_wz = 0.0;
 
-  std::vector<Polygon> schedule_support;
-  std::vector<Polygon> plan_support;
-  Trajectory plan;
-  bool has_plan = false;
+  double mass = 0.0;
+  Matrix3 I_b = Matrix3::Identity();  // composite inertia about the CoM, base frame
 
-  std::vector<bool> prev_contact;
-  std::vector<Position> prev_foot;
-  double prev_stamp = 0.0;
+  // The ticks around the one whose executed ZMP is evaluated next (central differences).
+  struct ExecutedTick {
+    double t = 0.0;
+    std::size_t series_index = 0;
+    Vector3 com = Vector3::Zero();
+    Vector3 w_omega = Vector3::Zero();
+    Matrix3 w_R_b = Matrix3::Identity();
+    std::vector<Vector3> contacts;  // ground points of the feet in contact, W
+    motion::SupportPlane plane;
+  };
+  std::deque<ExecutedTick> window;
+  int half_window = 0;  // ticks either side; from the first two stamps
+  std::vector<std::optional<Vector3>> last_ground_point;  // per leg, its latest contact point
+
+  std::vector<bool> prev_contact, prev_loaded;
   std::optional<double> ground;
 
   Report r;
@@ -126,6 +199,8 @@ struct RecordEvaluator::Impl {
     model.emplace(std::move(m));
     kin = std::make_unique<robot::KinematicsWorkspace>(*model);
     q = VectorX::Zero(model->nq());
+    u = VectorX::Zero(model->nv());
+    compositeInertia(*model, mass, I_b);
   }
   const ScenarioInfo* scenario() const {
     if (scenario_event) return &*scenario_event;
@@ -156,7 +231,98 @@ struct RecordEvaluator::Impl {
   }
 
   void robotState(const io::Frame& f, const fb::RobotState& s);
+  void executedZmp(const ExecutedTick& before, const ExecutedTick& tick, const ExecutedTick& after);
+  // The first sample time in [from, until] at which the plan's ZMP or normal force violates
+  // its support (ReportOptions), if any.
+  std::optional<double> planViolation(const Trajectory& plan, const std::vector<Polygon>& support,
+                                      double from, double until) const;
+  void addPlan(Trajectory plan, std::vector<Polygon> support, double stamp);
+
+  // The latest plan, checked over the time it was in force when the next one (or the record's
+  // end) arrives.
+  Trajectory last_plan;
+  std::vector<Polygon> last_support;
+  bool has_last_plan = false;
 };
+
+void RecordEvaluator::Impl::executedZmp(const ExecutedTick& a, const ExecutedTick& c,
+                                        const ExecutedTick& b) {
+  const double dt1 = c.t - a.t, dt2 = b.t - c.t;
+  if (dt1 <= 0.0 || dt2 <= 0.0 || c.contacts.empty()) return;
+  motion::MotionState state;
+  state.position.head<3>() = c.com;
+  state.acceleration.head<3>() =
+      2.0 * ((b.com - c.com) / dt2 - (c.com - a.com) / dt1) / (dt1 + dt2);
+  // No normal force (flight, free fall): no ZMP.
+  if (c.plane.normal.dot(state.acceleration.head<3>() + kGravity * Vector3::UnitZ()) <= 1e-6)
+    return;
+  const Vector3 L_dot =
+      angularMomentumRateOf(c.w_R_b, I_b, c.w_omega, (b.w_omega - a.w_omega) / (dt1 + dt2));
+  const Vector3 zmp = motion::zmpPosition(c.plane, state, L_dot, mass);
+  const auto m = marginInPlane(zmp, c.contacts, c.plane);
+  if (!m) return;
+  r.zmp_margin_min = std::min(r.zmp_margin_min.value_or(*m), *m);
+  if (options.keep_series) {
+    series[c.series_index].zmp = zmp.head<2>();
+    series[c.series_index].zmp_margin = *m;
+  }
+}
+
+std::optional<double> RecordEvaluator::Impl::planViolation(const Trajectory& plan,
+                                                           const std::vector<Polygon>& support,
+                                                           double from, double until) const {
+  if (plan.segments.empty() || support.empty()) return std::nullopt;
+  // Each polygon's plane: the least-squares plane through its vertices and its neighbours' (in
+  // a trot the two diagonals, all four feet: the planner's plane of Eq. 4.2 through the latest
+  // stance positions of all legs), e_z with fewer than 3 points.
+  std::vector<motion::SupportPlane> planes(support.size());
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    std::vector<Vector3> points = support[i].vertices;
+    if (i > 0)
+      points.insert(points.end(), support[i - 1].vertices.begin(), support[i - 1].vertices.end());
+    if (i + 1 < support.size())
+      points.insert(points.end(), support[i + 1].vertices.begin(), support[i + 1].vertices.end());
+    planes[i] = supportPlane(points, support[i].vertices);
+  }
+  const double step = std::max(options.plan_sample_interval, 1e-4);
+  const double start = std::max(plan.start(), from), end = std::min(plan.end(), until);
+  const int n = static_cast<int>(std::floor((end - start) / step + 1e-9));
+  for (int k = 0; k <= n; ++k) {
+    const double t = start + k * step;
+    motion::MotionState s;
+    if (!plan.evaluate(t, s)) continue;
+    std::size_t i = 0;
+    while (i < support.size() && !(support[i].start <= t && t <= support[i].end)) ++i;
+    if (i == support.size() || support[i].vertices.empty()) continue;  // flight: no ZMP
+    const motion::SupportPlane& plane = planes[i];
+    if (plane.normal.dot(s.acceleration.head<3>() + kGravity * Vector3::UnitZ()) <= 0.0) return t;
+    Vector3 L_dot = Vector3::Zero();
+    if (plan.dimensions >= 6 && model)
+      L_dot = motion::angularMomentumRate(I_b, s.position.tail<3>(), s.velocity.tail<3>(),
+                                          s.acceleration.tail<3>())
+                  .value;
+    const Vector3 zmp = motion::zmpPosition(plane, s, L_dot, mass > 0.0 ? mass : 1.0);
+    const double limit =
+        support[i].vertices.size() >= 3 ? options.zmp_tolerance : options.zmp_line_band;
+    const auto m = marginInPlane(zmp, support[i].vertices, plane);
+    if (m && *m < -limit) return t;
+  }
+  return std::nullopt;
+}
+
+void RecordEvaluator::Impl::addPlan(Trajectory plan, std::vector<Polygon> support, double stamp) {
+  ++r.motion_plans;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (const auto t = planViolation(plan, support, -inf, inf)) {
+    ++r.zmp_violations;
+    if (!r.zmp_violation_first) r.zmp_violation_first = *t;
+  }
+  if (has_last_plan && planViolation(last_plan, last_support, -inf, stamp))
+    ++r.zmp_violations_tracked;
+  last_plan = std::move(plan);
+  last_support = std::move(support);
+  has_last_plan = true;
+}
 
 void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState& s) {
   const double t = f.stamp();
@@ -237,15 +403,33 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
                              .norm();
   }
 
-  // Contacts: slip, ground estimate, hip-foot limits, centre of pressure.
+  // Contacts: slip, ground estimate, hip-foot limits, centre of pressure. Slip is the velocity
+  // of the foot sphere's point on the ground, c = p - r n (n the measured contact normal), along
+  // the ground: v_c = v_p + omega_foot x (c - p) from the kinematics of the tick's joint and
+  // base velocities, so a rolling sphere (v_c = 0) does not slip; only feet that push (n . f >
+  // 0) at both ticks count.
   ts.contact.assign(legs, false);
   ts.slip.assign(legs, kNaN);
   if (static_cast<int>(prev_contact.size()) != legs) {
     prev_contact.assign(legs, false);
-    prev_foot.assign(legs, Position::Zero());
+    prev_loaded.assign(legs, false);
+    last_ground_point.assign(legs, std::nullopt);
   }
-  const double dt = t - prev_stamp;
+  std::vector<bool> loaded(legs, false);
+  if (model) {
+    const int nj = model->numJoints();
+    const int given = s.joint_velocity() ? static_cast<int>(s.joint_velocity()->size()) : 0;
+    if (given != nj)
+      throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
+                                  std::to_string(given) + " joint velocities, the robot model " +
+                                  std::to_string(nj) + " joints");
+    u.head<3>() = w_R_b.transpose() * w_v;
+    u.segment<3>(3) = w_R_b.transpose() * w_omega;
+    for (int j = 0; j < nj; ++j) u(kDofBase + j) = s.joint_velocity()->Get(j);
+    robot::updateBodyVelocities(*model, *kin, u);
+  }
   std::vector<Position> contact_xy;
+  std::vector<Vector3> contact_points;
   double ground_sum = 0.0, fz_sum = 0.0;
   Position cop_sum = Position::Zero();
   for (int leg = 0; leg < legs; ++leg) {
@@ -254,16 +438,33 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
     const bool contact = foot->contact();
     ts.contact[leg] = contact;
     if (contact) {
+      const double radius = model ? model->leg(leg).foot_radius : 0.0;
+      Vector3 n = vec(foot->normal());
+      n = n.norm() > 1e-9 ? Vector3(n.normalized()) : Vector3(Vector3::UnitZ());
+      const Vector3 c = p - radius * n;
       contact_xy.push_back(p.head<2>());
-      ground_sum += p.z() - (model ? model->leg(leg).foot_radius : 0.0);
+      // A contact flagged without a pushing normal force (simulate flags a foot within 1 mm of
+      // the ground) neither supports the robot nor slips.
+      loaded[leg] = n.dot(vec(foot->force())) > 0.0;
+      if (loaded[leg]) {
+        contact_points.push_back(c);
+        last_ground_point[leg] = c;
+      }
+      ground_sum += p.z() - radius;
       const double fz = vec(foot->force()).z();
       if (fz > 0.0) {
         fz_sum += fz;
         cop_sum += fz * p.head<2>();
       }
-      if (prev_contact[leg] && dt > 0.0) {
-        ts.slip[leg] = (p.head<2>() - prev_foot[leg]).norm() / dt;
-        r.slip_max = std::max(r.slip_max.value_or(0.0), ts.slip[leg]);
+      if (model && loaded[leg] && prev_loaded[leg] && t - first_stamp >= options.slip_skip) {
+        const robot::Leg& l = model->leg(leg);
+        const Vector3 omega = kin->w_R_b[l.foot_body] * kin->v[l.foot_body].head<3>();
+        const Vector3 v_c = robot::getFootVelocityWorld(*model, *kin, leg) + omega.cross(c - p);
+        ts.slip[leg] = (v_c - n * n.dot(v_c)).norm();
+        if (!r.slip_max || ts.slip[leg] > *r.slip_max) {
+          r.slip_max = ts.slip[leg];
+          r.slip_max_time = t;
+        }
       }
       if (model) {
         const double d = ts.hip_foot[leg];
@@ -273,9 +474,8 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
       }
     }
     prev_contact[leg] = contact;
-    prev_foot[leg] = p.head<2>();
   }
-  prev_stamp = t;
+  prev_loaded = loaded;
   if (!contact_xy.empty()) ground = ground_sum / static_cast<double>(contact_xy.size());
 
   // Falls: the base too low above the feet in contact or too tilted (the criteria of
@@ -300,25 +500,36 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
     }
   }
 
-  // Planned ZMP against the ContactSchedule's support polygon now (Eq. 4.19-4.21 on a
-  // horizontal plane at the polygon's height, point mass: L-dot neglected).
+  // The executed motion's ZMP (Eq. 4.19-4.20), evaluated half a difference window later: the
+  // support plane is the least-squares plane through every leg's latest contact point (Eq. 4.2)
+  // through the centroid of the feet in contact, their polygon the support.
   ts.zmp.setConstant(kNaN);
   ts.zmp_margin = kNaN;
-  Vector3 p, a;
-  if (has_plan && plan.evaluate(t, p, a)) {
-    const Polygon* poly = polygonAt(schedule_support, t);
-    if (poly == nullptr) poly = polygonAt(plan_support, t);
-    const double fz = a.z() + kGravity;
-    if (poly != nullptr && !poly->xy.empty() && fz > 1e-6) {
-      ts.zmp = p.head<2>() - (p.z() - poly->z) / fz * a.head<2>();
-      if (const auto m = supportMargin(ts.zmp, poly->xy)) {
-        ts.zmp_margin = *m;
-        r.zmp_margin_min = std::min(r.zmp_margin_min.value_or(*m), *m);
-      }
+  if (model) {
+    ExecutedTick e;
+    e.t = t;
+    e.series_index = series.size();
+    e.com = ts.com;
+    e.w_omega = w_omega;
+    e.w_R_b = w_R_b;
+    e.contacts = contact_points;
+    std::vector<Vector3> latest;
+    for (const auto& g : last_ground_point)
+      if (g) latest.push_back(*g);
+    e.plane = supportPlane(latest, contact_points);
+    window.push_back(std::move(e));
+    if (half_window == 0 && window.size() >= 2) {
+      const double dt = window[1].t - window[0].t;
+      half_window =
+          dt > 0.0 ? std::max(1, static_cast<int>(std::lround(options.zmp_difference_time / dt)))
+                   : 1;
     }
   }
-
   if (options.keep_series) series.push_back(std::move(ts));
+  while (half_window > 0 && static_cast<int>(window.size()) >= 2 * half_window + 1) {
+    executedZmp(window[0], window[half_window], window[2 * half_window]);
+    window.pop_front();
+  }
 }
 
 RecordEvaluator::RecordEvaluator(ReportOptions options) : impl_(std::make_unique<Impl>()) {
@@ -357,31 +568,27 @@ void RecordEvaluator::add(const io::Frame& f) {
       m.cmd_wz = c.omega_z();
       break;
     }
-    case fb::Payload::ContactSchedule:
-      m.schedule_support = polygons(f.payload<fb::ContactSchedule>()->support());
-      break;
     case fb::Payload::MotionPlan: {
       const fb::MotionPlan& p = *f.payload<fb::MotionPlan>();
-      m.plan_support = polygons(p.support());
-      m.has_plan = false;
-      m.plan.segments.clear();
+      Trajectory plan;
       const fb::PiecewisePolynomial* tr = p.trajectory();
-      if (tr == nullptr || tr->segments() == nullptr) break;
-      m.plan.dimensions = tr->dimensions();
-      m.plan.degree = tr->degree();
-      const std::size_t n = static_cast<std::size_t>(tr->dimensions()) * (tr->degree() + 1);
-      for (const fb::PolynomialSegment* s : *tr->segments()) {
-        const std::size_t given = s->coefficients() ? s->coefficients()->size() : 0;
-        if (given != n)
-          throw std::invalid_argument(
-              "MotionPlan seq " + std::to_string(f.seq()) + ": a segment has " +
-              std::to_string(given) +
-              " coefficients, dimensions * (degree + 1) = " + std::to_string(n));
-        m.plan.segments.push_back(
-            {s->start(), s->duration(),
-             std::vector<double>(s->coefficients()->begin(), s->coefficients()->end())});
+      if (tr != nullptr && tr->segments() != nullptr) {
+        plan.dimensions = tr->dimensions();
+        plan.degree = tr->degree();
+        const std::size_t n = static_cast<std::size_t>(tr->dimensions()) * (tr->degree() + 1);
+        for (const fb::PolynomialSegment* s : *tr->segments()) {
+          const std::size_t given = s->coefficients() ? s->coefficients()->size() : 0;
+          if (given != n)
+            throw std::invalid_argument(
+                "MotionPlan seq " + std::to_string(f.seq()) + ": a segment has " +
+                std::to_string(given) +
+                " coefficients, dimensions * (degree + 1) = " + std::to_string(n));
+          plan.segments.push_back(
+              {s->start(), s->duration(),
+               std::vector<double>(s->coefficients()->begin(), s->coefficients()->end())});
+        }
       }
-      m.has_plan = true;
+      m.addPlan(std::move(plan), polygons(p.support()), f.stamp());
       break;
     }
     case fb::Payload::Event:
@@ -403,6 +610,11 @@ Report RecordEvaluator::finish() const {
     r.vel_rms = std::sqrt(m.vel_sq / static_cast<double>(m.vel_n));
     r.yaw_rate_rms = std::sqrt(m.yaw_sq / static_cast<double>(m.vel_n));
   }
+  // The last plan was in force until the record's end.
+  if (m.has_last_plan &&
+      m.planViolation(m.last_plan, m.last_support, -std::numeric_limits<double>::infinity(),
+                      m.any_state ? m.last_stamp : std::numeric_limits<double>::infinity()))
+    ++r.zmp_violations_tracked;
   if (m.model) {
     r.d_min = m.model->legExtensionMin();
     r.d_max = m.model->legExtensionMax();

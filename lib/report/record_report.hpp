@@ -1,9 +1,10 @@
 #pragma once
 // The evaluation of one recorded run (a `simulate --record` file): did the robot fall, did it
-// reach the goal, how well it tracked the commanded velocity, how far the ZMP and the centre of
-// pressure stayed inside the support polygon, the hip-to-foot distances against the limits of
-// Eq. 4.22, how much the feet slipped, and (records made with --timing) the per-stage compute
-// time. README.md defines every number precisely; frames(1) `report` prints them.
+// reach the goal, how well it tracked the commanded velocity, how far the ZMP of the executed
+// motion (Eq. 4.19-4.20) and the centre of pressure stayed inside the support polygon, how many
+// accepted plans had a ZMP outside theirs, the hip-to-foot distances against the limits of
+// Eq. 4.22, how fast the feet's contact points slid, and (records made with --timing) the
+// per-stage compute time. README.md defines every number precisely; frames(1) `report` prints them.
 //
 // Usage: feed the frames of a record in stream order to add(), then call finish(). No I/O: the
 // caller reads the frames. The robot comes from the record's RobotModel frame (or setRobot()).
@@ -33,6 +34,19 @@ struct ReportOptions {
   std::optional<ScenarioInfo> scenario;
   // Keep one TickSample per RobotState (frames report --series).
   bool keep_series = false;
+  // slip_max leaves out this long after the first RobotState: simulate drops the robot from
+  // 1 mm, and the first foot down slides a few tenths of a millimetre as it lands (up to
+  // 0.5 m/s over 2-3 ticks; the old foot-centre measure's 0.263 m/s of every run).
+  double slip_skip = 0.1;  // s
+  // The executed ZMP's CoM acceleration and angular acceleration: central differences over
+  // this time either side of the tick (a shorter one amplifies the impacts of touch-down).
+  double zmp_difference_time = 0.02;  // s
+  // zmp_violations: a plan's ZMP, sampled every plan_sample_interval over the plan, more than
+  // zmp_tolerance outside a support polygon of >= 3 vertices, or more than zmp_line_band from
+  // a line (two feet) or point support (one foot), or a normal force <= 0.
+  double plan_sample_interval = 0.01;  // s (100 Hz)
+  double zmp_tolerance = 0.01;         // m
+  double zmp_line_band = 0.01;         // m
 };
 
 // One RobotState's derived values (frames report --series); NaN where not defined.
@@ -49,31 +63,38 @@ struct TickSample {
   double height = 0.0;              // base above the ground estimate, m (NaN when unknown)
   std::vector<double> hip_foot;     // per leg, m (NaN without a robot model)
   std::vector<bool> contact;        // per leg, measured
-  std::vector<double> slip;         // per leg horizontal foot speed while in contact, m/s
+  std::vector<double> slip;         // per leg: tangential speed of the contact point, m/s
   Position cop = Position::Zero();  // measured centre of pressure, W (m)
   double cop_margin = 0.0;          // m (NaN when no foot pushes)
-  Position zmp = Position::Zero();  // planned ZMP, W (m) (NaN without a MotionPlan)
-  double zmp_margin = 0.0;          // m (NaN without a plan and a support polygon)
+  Position zmp = Position::Zero();  // ZMP of the executed motion, x, y in W (m)
+  double zmp_margin = 0.0;          // m (NaN: no robot model, no contact or the ends of the record)
 };
 
 struct Report {
   std::optional<std::string> scenario;  // name, from the scenario Event or ReportOptions
   std::optional<bool> success;          // nullopt: the record cannot tell (README.md)
   bool fell = false;
-  std::string fell_reason;                // one line: the Event's text or the criterion that fired
-  std::optional<double> fell_time;        // s, first tick that fell
-  std::uint64_t ticks = 0;                // RobotState frames
-  double sim_time = 0.0;                  // s, last minus first RobotState stamp
-  double distance = 0.0;                  // m, horizontal, first to last base position
-  std::optional<double> vel_rms;          // m/s
-  std::optional<double> yaw_rate_rms;     // rad/s
-  std::optional<double> zmp_margin_min;   // m
-  std::optional<double> cop_margin_min;   // m
-  std::optional<double> hip_foot_min;     // m, over legs in contact
-  std::optional<double> hip_foot_max;     // m
-  std::uint64_t hip_foot_violations = 0;  // (tick, leg in contact) outside [d_min, d_max]
-  std::optional<double> d_min, d_max;     // m, the robot model's Eq. 4.22 limits
-  std::optional<double> slip_max;         // m/s
+  std::string fell_reason;               // one line: the Event's text or the criterion that fired
+  std::optional<double> fell_time;       // s, first tick that fell
+  std::uint64_t ticks = 0;               // RobotState frames
+  double sim_time = 0.0;                 // s, last minus first RobotState stamp
+  double distance = 0.0;                 // m, horizontal, first to last base position
+  std::optional<double> vel_rms;         // m/s
+  std::optional<double> yaw_rate_rms;    // rad/s
+  std::optional<double> zmp_margin_min;  // m, executed motion
+  std::uint64_t motion_plans = 0;        // MotionPlan frames (the plans com-plan accepted)
+  std::uint64_t zmp_violations = 0;      // of those, plans with a ZMP or normal-force violation
+  std::optional<double> zmp_violation_first;  // s, the sample time of the first violation
+  // Plans with a violation in the time they were in force: from their start until the next
+  // MotionPlan (the last one: until the last RobotState), what wbc-step tracked of them.
+  std::uint64_t zmp_violations_tracked = 0;
+  std::optional<double> cop_margin_min;         // m
+  std::optional<double> hip_foot_min;           // m, over legs in contact
+  std::optional<double> hip_foot_max;           // m
+  std::uint64_t hip_foot_violations = 0;        // (tick, leg in contact) outside [d_min, d_max]
+  std::optional<double> d_min, d_max;           // m, the robot model's Eq. 4.22 limits
+  std::optional<double> slip_max;               // m/s, contact point's tangential speed
+  std::optional<double> slip_max_time;          // s, the tick of slip_max
   std::map<std::string, std::uint64_t> events;  // Event code -> count
   // Only for records with compute_time (--timing).
   std::optional<double> rtf;                  // sim_time / compute time of all stages

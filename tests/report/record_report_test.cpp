@@ -1,8 +1,10 @@
 // Checks every measure of the record evaluator on analytic records built frame by frame: known
-// velocities give the known vel_rms, a foot moving in contact the known slip, a dropping base
-// fell = true, a leg of a prismatic robot (hip-to-foot distance = 0.4 m + q exactly) the known
-// limit violations, a constant-acceleration plan the ZMP of the LIP formula, equal foot forces
-// the centre of the stance; success from simulate's Events and from a scenario's goal.
+// velocities give the known vel_rms, a foot sliding with the base the known slip and a rolling
+// foot sphere none, a dropping base fell = true, a leg of a prismatic robot (hip-to-foot
+// distance = 0.4 m + q exactly) the known limit violations, a constantly accelerating base the
+// ZMP of the LIP formula, plans whose ZMP (with L-dot of a pitching base) or normal force
+// leaves the support the known zmp_violations, equal foot forces the centre of the stance;
+// success from simulate's Events and from a scenario's goal.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,19 +19,26 @@ namespace stride::report {
 namespace {
 
 // Four legs, each one prismatic joint at the hip pushing the foot down along -z: the foot
-// point is 0.4 m + q below the hip.
-std::string prismaticUrdf() {
+// point is 0.4 m + q below the hip. With `revolute`, the joints turn about y instead (the foot
+// 0.4 m below the hip at q = 0) and the feet are spheres of radius kFootRadius.
+constexpr double kFootRadius = 0.05;
+std::string prismaticUrdf(bool revolute = false) {
   std::string u = R"(<robot name="stilts">
   <link name="base"><inertial><mass value="10"/><origin xyz="0 0 0"/>
     <inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
   const char* legs[] = {"LF", "RF", "LH", "RH"};
   const double x[] = {0.3, 0.3, -0.3, -0.3}, y[] = {0.2, -0.2, 0.2, -0.2};
+  const std::string joint = revolute ? R"(type="revolute"><axis xyz="0 1 0"/>)"
+                                     : R"(type="prismatic"><axis xyz="0 0 -1"/>)";
+  const std::string sphere = revolute
+                                 ? "<collision><geometry><sphere radius=\"" +
+                                       std::to_string(kFootRadius) + "\"/></geometry></collision>"
+                                 : "";
   for (int i = 0; i < 4; ++i) {
     const std::string n = legs[i];
-    u += "<joint name=\"" + n +
-         "_SLIDE\" type=\"prismatic\"><parent link=\"base\"/><child link=\"" + n +
+    u += "<joint name=\"" + n + "_SLIDE\" " + joint + "<parent link=\"base\"/><child link=\"" + n +
          "_leg\"/><origin xyz=\"" + std::to_string(x[i]) + " " + std::to_string(y[i]) +
-         " 0\"/><axis xyz=\"0 0 -1\"/><limit lower=\"-0.3\" upper=\"0.3\" effort=\"100\" "
+         " 0\"/><limit lower=\"-0.3\" upper=\"0.3\" effort=\"100\" "
          "velocity=\"1\"/></joint>";
     u += "<link name=\"" + n +
          "_leg\"><inertial><mass value=\"1\"/><origin xyz=\"0 0 -0.2\"/>"
@@ -40,10 +49,19 @@ std::string prismaticUrdf() {
     u += "<link name=\"" + n +
          "_FOOT\"><inertial><mass value=\"0.1\"/><origin xyz=\"0 0 0\"/>"
          "<inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
-         "</inertial></link>";
+         "</inertial>" +
+         sphere + "</link>";
   }
   return u + "</robot>";
 }
+
+// The stilts' centre of mass below the base origin and composite inertia about y at q = 0,
+// by hand: base 10 kg at 0; legs 1 kg at z = -0.2; feet 0.1 kg at z = -0.4, all at x = +-0.3.
+constexpr double kMass = 14.4;
+constexpr double kComZ = (4 * 1.0 * -0.2 + 4 * 0.1 * -0.4) / kMass;
+constexpr double kIyy = 1.0 + 10 * kComZ * kComZ +
+                        4 * (0.01 + 1.0 * (0.09 + (-0.2 - kComZ) * (-0.2 - kComZ))) +
+                        4 * (0.001 + 0.1 * (0.09 + (-0.4 - kComZ) * (-0.4 - kComZ)));
 
 constexpr const char* kConfig = "leg_extension: {d_min: 0.3, d_max: 0.5}\n";
 
@@ -59,15 +77,15 @@ class Record {
   std::vector<io::Frame> frames;
   double rate = 100.0;  // Hz
 
-  void robotModel() {
+  void robotModel(bool revolute = false) {
     auto& f = b.fbb();
-    const auto urdf = f.CreateString(prismaticUrdf());
+    const auto urdf = f.CreateString(prismaticUrdf(revolute));
     const auto config = f.CreateString(kConfig);
     frames.push_back(b.finish(fb::CreateRobotModel(f, 0, urdf, config), {0.0, 0, "simulate"}));
   }
   void state(std::uint64_t k, const Vector3& base, double yaw, const Vector3& w_v,
              const std::vector<Foot>& feet, const std::vector<double>& q = {0, 0, 0, 0},
-             std::optional<double> compute_time = {}) {
+             std::optional<double> compute_time = {}, const std::vector<double>& qd = {}) {
     auto& f = b.fbb();
     std::vector<flatbuffers::Offset<fb::FootState>> fs;
     for (const Foot& ft : feet) {
@@ -82,8 +100,9 @@ class Record {
     const fb::Twist twist(fb::Vec3(w_v.x(), w_v.y(), w_v.z()), fb::Vec3(0, 0, 0));
     const auto qv = f.CreateVector(q);
     const auto zero = f.CreateVector(std::vector<double>(q.size(), 0.0));
+    const auto qdv = qd.empty() ? zero : f.CreateVector(qd);
     const auto feet_v = f.CreateVector(fs);
-    frames.push_back(b.finish(fb::CreateRobotState(f, &pose, &twist, qv, zero, zero, feet_v),
+    frames.push_back(b.finish(fb::CreateRobotState(f, &pose, &twist, qv, qdv, zero, feet_v),
                               {k / rate, k, "simulate", compute_time}));
   }
   void command(std::uint64_t k, double vx, double vy) {
@@ -143,20 +162,80 @@ TEST(RecordReport, NoCommandNoVelocityRms) {
 }
 
 TEST(RecordReport, SlipOfAFootInContact) {
+  // The stilts slide along x at 0.2 m/s and y at 0.15 m/s with all feet down while the legs
+  // extend at 0.1 m/s (along the contact normal: not slip): every contact point slips at
+  // 0.25 m/s. RH is in the air: not counted. No robot model: no slip.
   Record r;
-  const Vector3 base(0, 0, 0.5);
+  r.robotModel();
+  Record no_model;
   for (int k = 0; k < 50; ++k) {
+    const Vector3 base = Vector3(0.2, 0.15, 0.0) * (k / r.rate) + Vector3(0, 0, 0.5);
     std::vector<Foot> feet = stance(base);
-    // LF slides at 0.2 m/s along x and 0.15 m/s along y while in contact: 0.25 m/s.
-    feet[0].p += Vector3(0.2, 0.15, 0.03) * (k / r.rate);
-    // RH swings at 2 m/s: not in contact, not a slip.
     feet[3].contact = false;
-    feet[3].p.x() += 2.0 * k / r.rate;
-    r.state(k, base, 0, Vector3::Zero(), feet);
+    r.state(k, base, 0, Vector3(0.2, 0.15, 0), feet, {0, 0, 0, 0}, {}, {0.1, 0.1, 0.1, 3.0});
+    no_model.state(k, base, 0, Vector3(0.2, 0.15, 0), feet);
   }
   const Report rep = r.evaluate();
   ASSERT_TRUE(rep.slip_max.has_value());
   EXPECT_NEAR(*rep.slip_max, 0.25, 1e-9);
+  EXPECT_FALSE(no_model.evaluate().slip_max.has_value());
+}
+
+TEST(RecordReport, UnloadedContactDoesNotSlip) {
+  // simulate flags a foot within 1 mm of the ground as in contact before it carries any force
+  // (the start-up drop, a touch-down): such a foot moving is not slip.
+  // The same feet pushing slip at the base's 0.3 m/s. Both after slip_skip (0.1 s).
+  for (const double fz : {0.0, 25.0}) {
+    Record r;
+    r.robotModel();
+    for (int k = 0; k < 30; ++k) {
+      const Vector3 base(0, 0, 0.5);
+      std::vector<Foot> feet = stance(base);
+      for (Foot& f : feet) f.f = Vector3(5, 0, fz);
+      r.state(k, base, 0, Vector3(0.3, 0, 0), feet);
+    }
+    const Report rep = r.evaluate();
+    EXPECT_EQ(rep.slip_max.has_value(), fz > 0);
+    if (fz > 0) {
+      EXPECT_NEAR(*rep.slip_max, 0.3, 1e-9);
+    }
+  }
+}
+
+TEST(RecordReport, SlipLeavesOutTheLanding) {
+  // Sliding only during the first 0.1 s (simulate's drop and landing): no slip; with
+  // slip_skip 0 it counts.
+  Record r;
+  r.robotModel();
+  for (int k = 0; k < 30; ++k) {
+    const Vector3 base(0, 0, 0.5);
+    r.state(k, base, 0, Vector3(k < 10 ? 0.3 : 0.0, 0, 0), stance(base));
+  }
+  EXPECT_NEAR(*r.evaluate().slip_max, 0.0, 1e-12);
+  ReportOptions o;
+  o.slip_skip = 0.0;
+  EXPECT_NEAR(*r.evaluate(o).slip_max, 0.3, 1e-9);
+}
+
+TEST(RecordReport, RollingFootSphereDoesNotSlip) {
+  // Pendulum legs (revolute about y, foot sphere of radius r 0.4 m below the hip) under a base
+  // moving at v along x. The contact point's velocity is v - qdot (0.4 + r) along x: zero when
+  // the legs turn at qdot = v / (0.4 + r), though the sphere centres move at v r / (0.4 + r)
+  // (what a foot-centre slip measure reports); with the legs still, the feet slide at v. The
+  // record repeats the instant the legs are vertical (q = 0), where this holds exactly.
+  const double v = 0.3, rolling = v / (0.4 + kFootRadius);
+  for (const double qdot : {rolling, 0.0}) {
+    Record r;
+    r.robotModel(true);
+    for (int k = 0; k < 20; ++k) {
+      const Vector3 base(0, 0, 0.4 + kFootRadius);
+      r.state(k, base, 0, Vector3(v, 0, 0), stance(base), {0, 0, 0, 0}, {},
+              {qdot, qdot, qdot, qdot});
+    }
+    const Report rep = r.evaluate();
+    ASSERT_TRUE(rep.slip_max.has_value());
+    EXPECT_NEAR(*rep.slip_max, qdot > 0 ? 0.0 : v, 1e-9) << "qdot " << qdot;
+  }
 }
 
 TEST(RecordReport, DroppingBaseFell) {
@@ -303,37 +382,96 @@ TEST(RecordReport, CentreOfPressureOfEqualForces) {
   EXPECT_NEAR(*rep.cop_margin_min, 0.2 - 1.0 / 15.0, 1e-12);
 }
 
-TEST(RecordReport, PlannedZmpAgainstTheContactSchedule) {
+TEST(RecordReport, ExecutedZmpOfAnAcceleratingBase) {
+  // The stilts stand on the square [-0.3, 0.3] x [-0.2, 0.2] around the base and accelerate
+  // along x at a = 4 m/s^2 (feet and base together: a record, not physics). Their CoM is
+  // kComZ below the base, h = 0.4 + kComZ above the feet, so the ZMP (no rotation: L-dot = 0)
+  // is h a / g behind the CoM: the margin to the rear edge is 0.3 - h a / g (< 0.2, the sides).
   Record r;
-  // Support: the square [-0.3, 0.3] x [-0.2, 0.2] at z = 0.1 over [0, 10] s.
-  auto& f = r.b.fbb();
-  std::vector<fb::Vec3> v = {
-      {-0.3, -0.2, 0.1}, {0.3, -0.2, 0.1}, {0.3, 0.2, 0.1}, {-0.3, 0.2, 0.1}};
-  const fb::Interval span(0.0, 10.0);
-  const auto poly = fb::CreateSupportPolygonDirect(f, &span, nullptr, &v);
-  std::vector<flatbuffers::Offset<fb::SupportPolygon>> polys = {poly};
-  const auto sched = fb::CreateContactScheduleDirect(f, "stand", 1.0, 0.0, 10.0, nullptr, &polys);
-  r.frames.push_back(r.b.finish(sched, {0.0, 0, "footholds"}));
-  // CoM: x(t) = 0.1 + 0.5 a t^2 with a = 1 m/s^2, y = 0, z = 0.6; quintic, highest power first.
-  auto& g = r.b.fbb();
-  std::vector<double> c(18, 0.0);
-  c[3] = 0.5;   // x: t^2
-  c[5] = 0.1;   // x: 1
-  c[17] = 0.6;  // z: 1
-  std::vector<flatbuffers::Offset<fb::PolynomialSegment>> segs = {
-      fb::CreatePolynomialSegmentDirect(g, 0.0, 1.0, &c)};
-  const auto traj = fb::CreatePiecewisePolynomialDirect(g, 3, 5, &segs);
-  r.frames.push_back(
-      r.b.finish(fb::CreateMotionPlanDirect(g, "optimization", traj), {0.0, 0, "com-plan"}));
-  const Vector3 base(0, 0, 0.5);
-  for (int k = 0; k <= 40; ++k) r.state(k, base, 0, Vector3::Zero(), stance(base));
-  // At t = 0.4 s: x = 0.18, ZMP x = 0.18 - (0.6 - 0.1) / 9.81 = 0.18 - 0.05097; margins to
-  // x = -0.3: 0.429, to y = +-0.2: 0.2, to x = 0.3: 0.17097; the smallest over t in [0, 0.4]
-  // is at t = 0.4 (x grows fastest there).
+  r.robotModel();
+  const double a = 4.0;
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k / r.rate;
+    const Vector3 base(0.5 * a * t * t, 0, 0.5);
+    r.state(k, base, 0, Vector3(a * t, 0, 0), stance(base));
+  }
   const Report rep = r.evaluate();
   ASSERT_TRUE(rep.zmp_margin_min.has_value());
-  const double zmp_x = 0.1 + 0.5 * 0.16 - 0.5 * 1.0 / kGravity;
-  EXPECT_NEAR(*rep.zmp_margin_min, std::min(0.2, 0.3 - zmp_x), 1e-12);
+  EXPECT_NEAR(*rep.zmp_margin_min, 0.3 - (0.4 + kComZ) * a / kGravity, 1e-9);
+  EXPECT_EQ(rep.motion_plans, 0u);
+  EXPECT_EQ(rep.zmp_violations, 0u);
+}
+
+// A MotionPlan of one quintic segment over [0, 1] s: CoM x = 0.5 ax t^2, y = y0, z = 0.5 +
+// 0.5 az t^2; pitch theta = 0.5 alpha t^2; with support polygons `support` over [0, 1] s
+// (or `duration`) in equal parts.
+void plan(Record& r, double ax, double az, double alpha, double y0,
+          const std::vector<std::vector<fb::Vec3>>& support, double duration = 1.0) {
+  auto& g = r.b.fbb();
+  std::vector<double> c(36, 0.0);  // 6 dimensions x 6 coefficients, highest power first
+  c[0 * 6 + 3] = 0.5 * ax;
+  c[1 * 6 + 5] = y0;
+  c[2 * 6 + 3] = 0.5 * az;
+  c[2 * 6 + 5] = 0.5;
+  c[4 * 6 + 3] = 0.5 * alpha;
+  std::vector<flatbuffers::Offset<fb::PolynomialSegment>> segs = {
+      fb::CreatePolynomialSegmentDirect(g, 0.0, duration, &c)};
+  const auto traj = fb::CreatePiecewisePolynomialDirect(g, 6, 5, &segs);
+  std::vector<flatbuffers::Offset<fb::SupportPolygon>> polys;
+  const double n = static_cast<double>(support.size());
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    const fb::Interval span(duration * i / n, duration * (i + 1) / n);
+    polys.push_back(fb::CreateSupportPolygonDirect(g, &span, nullptr, &support[i]));
+  }
+  r.frames.push_back(r.b.finish(fb::CreateMotionPlanDirect(g, "optimization", traj, &polys),
+                                {0.0, 0, "com-plan"}));
+}
+
+TEST(RecordReport, PlansWhoseZmpLeavesTheSupport) {
+  // The square [-0.3, 0.3] x [-0.2, 0.2] on the ground. The ZMP is x - 0.5 ax / g behind the
+  // CoM at t (z - z_ground = 0.5 while az = 0): with ax = g the ZMP at t = 0 is 0.5 m behind,
+  // 0.2 m outside; the CoM catches up (x = 0.5 g t^2), so the plan violates once, counted once.
+  const std::vector<fb::Vec3> square = {
+      {-0.3, -0.2, 0.0}, {0.3, -0.2, 0.0}, {0.3, 0.2, 0.0}, {-0.3, 0.2, 0.0}};
+  Record r;
+  r.robotModel();
+  plan(r, kGravity, 0, 0, 0, {square});  // violates from t = 0
+  plan(r, 0.5, 0, 0, 0, {square});       // ZMP at most 0.025 m behind, x <= 0.25: inside
+  // Falling faster than g: no normal force.
+  plan(r, 0, -kGravity - 1.0, 0, 0, {square});
+  // Pitch acceleration alpha from rest, sampled at t = 0 only (a 1 ms plan): L-dot = Iyy alpha
+  // e_y moves the ZMP by -Iyy alpha / (m g) along x (the CoM still): 0.02 m outside the rear
+  // edge is a violation, 0.005 m is not.
+  auto alpha = [](double outside) { return (0.3 + outside) * kMass * kGravity / kIyy; };
+  plan(r, 0, 0, alpha(0.02), 0, {square}, 1e-3);
+  plan(r, 0, 0, alpha(0.005), 0, {square}, 1e-3);
+  // Line support (a trot's diagonal, LF-RH) and the CoM 1.5 cm (violation) or 0.5 cm (within
+  // the band) beside it; then four feet: the line's plane comes from its neighbours.
+  const std::vector<fb::Vec3> diagonal = {{0.3, 0.2, 0.0}, {-0.3, -0.2, 0.0}};
+  const double off = std::hypot(0.3, 0.2) / 0.3;  // y offset per unit distance to the line
+  plan(r, 0, 0, 0, 0.015 * off, {square, diagonal});
+  plan(r, 0, 0, 0, 0.005 * off, {square, diagonal});
+  const Report rep = r.evaluate();
+  EXPECT_EQ(rep.motion_plans, 7u);
+  EXPECT_EQ(rep.zmp_violations, 4u);
+  // All stamped 0: each plan was in force at t = 0 only (the next one replaced it), the last
+  // one for all of it. At t = 0 the first, third and fourth violate; the line plans do not.
+  EXPECT_EQ(rep.zmp_violations_tracked, 3u);
+  ASSERT_TRUE(rep.zmp_violation_first.has_value());
+  EXPECT_DOUBLE_EQ(*rep.zmp_violation_first, 0.0);
+}
+
+TEST(RecordReport, PlanViolationsAgainstTheBand) {
+  // The same line support alone with a wider band: 1.5 cm off is inside a 2 cm band.
+  const std::vector<fb::Vec3> diagonal = {{0.3, 0.2, 0.0}, {-0.3, -0.2, 0.0}};
+  const double off = std::hypot(0.3, 0.2) / 0.3;
+  Record r;
+  r.robotModel();
+  plan(r, 0, 0, 0, 0.015 * off, {diagonal});
+  ReportOptions o;
+  o.zmp_line_band = 0.02;
+  EXPECT_EQ(r.evaluate(o).zmp_violations, 0u);
+  EXPECT_EQ(r.evaluate().zmp_violations, 1u);
 }
 
 TEST(RecordReport, TimingAndRealTimeFactor) {

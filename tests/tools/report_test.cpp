@@ -65,7 +65,9 @@ TEST_F(ReportTool, JsonOfAStandingRobot) {
                              "([.slip_max, .vel_rms, .yaw_rate_rms] | map(type) | unique) == "
                              "[\"number\"] and .slip_max < 0.05 and .vel_rms < 0.05 and "
                              ".cop_margin_min > 0 and "
-                             ".zmp_margin_min == null and .events.goal_missed == 1 and "
+                             "(.zmp_margin_min | type) == \"number\" and "
+                             ".zmp_margin_min > 0.05 and .motion_plans == 0 and "
+                             ".zmp_violations == 0 and .events.goal_missed == 1 and "
                              "(has(\"rtf\") | not)'");
   EXPECT_EQ(r.status, 0) << r.err;
 }

@@ -85,6 +85,10 @@ std::string json(const report::Report& r, bool timing) {
   field("vel_rms", r.vel_rms);
   field("yaw_rate_rms", r.yaw_rate_rms);
   field("zmp_margin_min", r.zmp_margin_min);
+  o += ",\"motion_plans\":" + std::to_string(r.motion_plans);
+  o += ",\"zmp_violations\":" + std::to_string(r.zmp_violations);
+  field("zmp_violation_first", r.zmp_violation_first);
+  o += ",\"zmp_violations_tracked\":" + std::to_string(r.zmp_violations_tracked);
   field("cop_margin_min", r.cop_margin_min);
   field("hip_foot_min", r.hip_foot_min);
   field("hip_foot_max", r.hip_foot_max);
@@ -92,6 +96,7 @@ std::string json(const report::Report& r, bool timing) {
   field("d_min", r.d_min);
   field("d_max", r.d_max);
   field("slip_max", r.slip_max);
+  field("slip_max_time", r.slip_max_time);
   o += ",\"events\":{";
   bool first = true;
   for (const auto& [code, n] : r.events) {
@@ -143,12 +148,17 @@ std::string table(const report::Report& r, bool timing) {
   row("vel_rms", text(r.vel_rms, "m/s"));
   row("yaw_rate_rms", text(r.yaw_rate_rms, "rad/s"));
   row("zmp_margin_min", text(r.zmp_margin_min, "m"));
+  row("zmp_violations",
+      std::to_string(r.zmp_violations) + " of " + std::to_string(r.motion_plans) + " plans" +
+          (r.zmp_violation_first ? " (first at " + text(r.zmp_violation_first, "s", 3) + ")" : "") +
+          "; " + std::to_string(r.zmp_violations_tracked) + " while in force");
   row("cop_margin_min", text(r.cop_margin_min, "m"));
   row("hip_foot_min", text(r.hip_foot_min, "m"));
   row("hip_foot_max", text(r.hip_foot_max, "m"));
   row("hip_foot_limits", r.d_min ? text(r.d_min, "m", 3) + " .. " + text(r.d_max, "m", 3) : "-");
   row("hip_foot_violations", std::to_string(r.hip_foot_violations));
-  row("slip_max", text(r.slip_max, "m/s"));
+  row("slip_max",
+      r.slip_max ? text(r.slip_max, "m/s") + " at " + text(r.slip_max_time, "s", 4) : "-");
   std::string events;
   for (const auto& [code, n] : r.events)
     events += (events.empty() ? "" : " ") + code + "=" + std::to_string(n);
