@@ -181,7 +181,7 @@ def scenario(family, value, unit, seed, out):
         "  urdf: %s" % ROBOT_URDF,
         "  config: %s" % ROBOT_CONFIG,
         "  position: %s" % yaml_list([sx, sy]),
-        "  orientation: %s" % num(yaw),
+        "  yaw: %s" % num(yaw),
         "terrain:",
         "  center: %s" % yaml_list(c["center"]),
         "  size: %s" % yaml_list(c["size"]),
