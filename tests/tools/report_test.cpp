@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -211,6 +212,53 @@ TEST_F(ReportTool, AblationsAreTheFiveSets) {
   EXPECT_EQ(run.out,
             "\"params\"\n\"full\"\n\"no-terrain\"\n\"torso\"\n\"no-kinematic\"\n"
             "\"plane-normal\"\n");
+}
+
+TEST_F(ReportTool, TerrainSuiteGeneratesSeededScenariosAndTables) {
+  if (!have("jq") || !have("parallel") || !have("gnuplot") || !fs::exists("/usr/bin/python3"))
+    GTEST_SKIP() << "jq, GNU parallel, gnuplot or /usr/bin/python3 not installed";
+  // The generator: the same cell and seed give the same file, two seeds two different ones
+  // (placement, start pose, overlay), within the documented jitter.
+  const std::string gen = "/usr/bin/python3 " + kSource + "/examples/terrains/make_suite.py";
+  const fs::path a = dir_ / "gen-a", b = dir_ / "gen-b";
+  ASSERT_EQ(sh(gen + " --cells gap:15cm --seed-list '1 2' --out " + a.string()).status, 0);
+  ASSERT_EQ(sh(gen + " --cells gap:15cm --seed-list 1 --out " + b.string()).status, 0);
+  auto read = [](const fs::path& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string s1 = read(a / "scenarios" / "gap-15cm-j1.yaml");
+  EXPECT_EQ(s1, read(b / "scenarios" / "gap-15cm-j1.yaml"));
+  EXPECT_NE(s1, read(a / "scenarios" / "gap-15cm-j2.yaml"));
+  const ProcessResult jitter =
+      sh("for f in " + (a / "scenarios").string() +
+         "/*.yaml; do "
+         "awk '/position:/ { gsub(/[][,]/, \" \"); if ($2 < -0.05 || $2 > 0.05 || $3 < -0.05 || "
+         "$3 > 0.05) bad = 1 } /yaw:/ { if ($2 < -0.0873 || $2 > 0.0873) bad = 1 } "
+         "/gap:/ { gsub(/[{},]/, \" \"); if ($4 < 1.4 || $4 > 1.6) bad = 1 } "
+         "/rough:/ { if ($4 != \"0.01,\") bad = 1 } END { exit bad }' $f; done");
+  EXPECT_EQ(jitter.status, 0) << s1;
+  // The suite end to end with --hold: one row per run, the tables, the map, exit 0.
+  const fs::path out = dir_ / "suite";
+  const ProcessResult r =
+      sh(kSource + "/examples/pipelines/terrain-suite.sh --cells 'gap:15cm push:5Ns' " +
+         "--seed-list 2 --hold --duration 0.05 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream csv(out / "suite.csv");
+  std::string line;
+  int rows = 0;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("\"family\",\"difficulty\",\"seed\",\"params\"", 0), 0u) << line;
+  while (std::getline(csv, line)) {
+    ++rows;
+    // --hold misses the goal: no success, not clean.
+    EXPECT_NE(line.find(",false,false,false,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 2);
+  const std::string table = read(out / "success.md");
+  EXPECT_NE(table.find("| gap | 15cm: **0/1** (0 ok) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| push | 5Ns: **0/1** (0 ok) |"), std::string::npos) << table;
+  EXPECT_GT(fs::file_size(out / "heatmap.png"), 1000u);
 }
 
 }  // namespace
