@@ -24,6 +24,7 @@
 #   --dry-run              write the scenarios, print the runs and exit
 # Output: DIR/suite.csv (one row per run: family, difficulty, seed, params, success, clean,
 # the report's numbers), DIR/success.md (per cell: clean runs / runs, and successes),
+# (N zmp: clean runs with zmp_violations > 0),
 # DIR/heatmap.png (family x difficulty, the fraction of clean runs; one per parameter set
 # other than "default": heatmap-SET.png), DIR/scenarios, DIR/cells.tsv, DIR/runs (records,
 # reports, logs). A run is clean when it succeeds with zero hip-to-foot violations.
@@ -90,8 +91,9 @@ jq -rs --rawfile cells "$out/cells.tsv" '
    | map({key: .[0], value: {family: .[1], difficulty: .[2]}}) | from_entries) as $cell
   | ["family", "difficulty", "seed", "params", "exit", "success", "clean", "fell",
      "fell_time", "fell_reason", "sim_time", "distance", "vel_rms", "hip_foot_min",
-     "hip_foot_max", "hip_foot_violations", "zmp_margin_min", "zmp_violations", "motion_plans",
-     "cop_margin_min", "slip_max", "scenario_file"] as $cols
+     "hip_foot_max", "hip_foot_violations", "zmp_margin_min", "zmp_violations",
+     "zmp_violations_tracked", "zmp_violation_first", "motion_plans",
+     "cop_margin_min", "slip_max", "slip_max_time", "scenario_file"] as $cols
   | ($cols | @csv),
     (.[] | . as $r | ($r.report // {}) as $p | ($cell[$r.scenario_file] // {}) as $c
      | ($p + {family: $c.family, difficulty: $c.difficulty, seed: $r.seed, params: $r.params,
@@ -120,14 +122,18 @@ jq -rs --rawfile cells "$out/cells.tsv" '
          | ($c | map(select(.report.success == true and .report.hip_foot_violations == 0))
               | length) as $clean
          | ($c | map(select(.report.success == true)) | length) as $ok
-         | "\($d): **\($clean)/\($c | length)** (\($ok) ok)") | join(" | ")) + " |"),
+         | ($c | map(select(.report.success == true and .report.hip_foot_violations == 0
+                            and (.report.zmp_violations // 0) > 0)) | length) as $zmp
+         | "\($d): **\($clean)/\($c | length)** (\($ok) ok" +
+           (if $zmp > 0 then ", \($zmp) zmp" else "" end) + ")") | join(" | ")) + " |"),
     ""
 ' "$out/runs.jsonl" > "$out/success.md.body"
 {
   echo "# Terrain suite: clean runs / runs per cell"
   echo
   echo "Clean: the scenario's goal reached without a fall and zero hip-to-foot violations;"
-  echo "(N ok): successes, clean or not. Made by examples/pipelines/terrain-suite.sh."
+  echo "(N ok): successes, clean or not; (N zmp): clean runs with zmp_violations > 0 (accepted"
+  echo "plans whose ZMP leaves the support, frames(1)). Made by examples/pipelines/terrain-suite.sh."
   echo
   cat "$out/success.md.body"
 } > "$out/success.md"
