@@ -249,6 +249,7 @@ void RecordEvaluator::Impl::executedZmp(const ExecutedTick& a, const ExecutedTic
                                         const ExecutedTick& b) {
   const double dt1 = c.t - a.t, dt2 = b.t - c.t;
   if (dt1 <= 0.0 || dt2 <= 0.0 || c.contacts.empty()) return;
+  if (c.t - first_stamp < options.startup_time) return;  // the landing of simulate's drop
   motion::MotionState state;
   state.position.head<3>() = c.com;
   state.acceleration.head<3>() =
@@ -456,7 +457,7 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
         fz_sum += fz;
         cop_sum += fz * p.head<2>();
       }
-      if (model && loaded[leg] && prev_loaded[leg] && t - first_stamp >= options.slip_skip) {
+      if (model && loaded[leg] && prev_loaded[leg] && t - first_stamp >= options.startup_time) {
         const robot::Leg& l = model->leg(leg);
         const Vector3 omega = kin->w_R_b[l.foot_body] * kin->v[l.foot_body].head<3>();
         const Vector3 v_c = robot::getFootVelocityWorld(*model, *kin, leg) + omega.cross(c - p);

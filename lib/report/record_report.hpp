@@ -34,10 +34,11 @@ struct ReportOptions {
   std::optional<ScenarioInfo> scenario;
   // Keep one TickSample per RobotState (frames report --series).
   bool keep_series = false;
-  // slip_max leaves out this long after the first RobotState: simulate drops the robot from
-  // 1 mm, and the first foot down slides a few tenths of a millimetre as it lands (up to
-  // 0.5 m/s over 2-3 ticks; the old foot-centre measure's 0.263 m/s of every run).
-  double slip_skip = 0.1;  // s
+  // slip_max and zmp_margin_min leave out this long after the first RobotState: simulate drops
+  // the robot from 1 mm, and the first foot down slides a few tenths of a millimetre as it
+  // lands (up to 0.5 m/s over 2-3 ticks; the old foot-centre measure's 0.263 m/s of every run)
+  // while the landing's accelerations put the executed ZMP up to 0.4 m off the feet.
+  double startup_time = 0.1;  // s
   // The executed ZMP's CoM acceleration and angular acceleration: central differences over
   // this time either side of the tick (a shorter one amplifies the impacts of touch-down).
   double zmp_difference_time = 0.02;  // s

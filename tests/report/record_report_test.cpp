@@ -184,7 +184,7 @@ TEST(RecordReport, SlipOfAFootInContact) {
 TEST(RecordReport, UnloadedContactDoesNotSlip) {
   // simulate flags a foot within 1 mm of the ground as in contact before it carries any force
   // (the start-up drop, a touch-down): such a foot moving is not slip.
-  // The same feet pushing slip at the base's 0.3 m/s. Both after slip_skip (0.1 s).
+  // The same feet pushing slip at the base's 0.3 m/s. Both after startup_time (0.1 s).
   for (const double fz : {0.0, 25.0}) {
     Record r;
     r.robotModel();
@@ -204,7 +204,7 @@ TEST(RecordReport, UnloadedContactDoesNotSlip) {
 
 TEST(RecordReport, SlipLeavesOutTheLanding) {
   // Sliding only during the first 0.1 s (simulate's drop and landing): no slip; with
-  // slip_skip 0 it counts.
+  // startup_time 0 it counts.
   Record r;
   r.robotModel();
   for (int k = 0; k < 30; ++k) {
@@ -213,7 +213,7 @@ TEST(RecordReport, SlipLeavesOutTheLanding) {
   }
   EXPECT_NEAR(*r.evaluate().slip_max, 0.0, 1e-12);
   ReportOptions o;
-  o.slip_skip = 0.0;
+  o.startup_time = 0.0;
   EXPECT_NEAR(*r.evaluate(o).slip_max, 0.3, 1e-9);
 }
 
