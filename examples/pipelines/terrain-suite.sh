@@ -22,6 +22,8 @@
 #   --duration T           simulated seconds instead of each scenario's (tests)
 #   --sshloginfile FILE    passed to sweep.sh (other hosts with the same paths)
 #   --dry-run              write the scenarios, print the runs and exit
+#   --report-only          no runs: `frames report` again on DIR's records (e.g. with a newer
+#                          frames), then the CSV, table and maps
 # Output: DIR/suite.csv (one row per run: family, difficulty, seed, params, success, clean,
 # the report's numbers), DIR/success.md (per cell: clean runs / runs, and successes),
 # (N zmp: clean runs with zmp_violations > 0),
@@ -44,6 +46,7 @@ params=""
 jobs=1
 out=suite-out
 dry=""
+report_only=""
 sweep_args=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -59,6 +62,7 @@ while [ $# -gt 0 ]; do
     --duration) sweep_args+=(--duration "$2"); shift 2 ;;
     --sshloginfile) sweep_args+=(--sshloginfile "$2"); shift 2 ;;
     --dry-run) dry=1; shift ;;
+    --report-only) report_only=1; shift ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "terrain-suite.sh: unknown option $1 (see --help)" >&2; exit 64 ;;
   esac
@@ -69,6 +73,21 @@ done
 
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
+if [ -n "$report_only" ]; then
+  [ -s "$out/runs.jsonl" ] || { echo "terrain-suite.sh: no $out/runs.jsonl" >&2; exit 66; }
+  command -v frames > /dev/null || { echo "terrain-suite.sh: frames not found" >&2; exit 69; }
+  while IFS= read -r line; do
+    file=$(jq -r .scenario_file <<< "$line")
+    name="$(basename "$file" .yaml)-s$(jq -r .seed <<< "$line")-$(jq -r .params <<< "$line")"
+    report=null
+    if [ -s "$out/runs/$name.strd" ] && frames --json report --scenario "$file" \
+         "$out/runs/$name.strd" > "$out/runs/$name.json" 2>> "$out/runs/$name.log"; then
+      report=$(cat "$out/runs/$name.json")
+    fi
+    jq -c --argjson report "$report" '.report = $report' <<< "$line"
+  done < "$out/runs.jsonl" > "$out/runs.jsonl.new"
+  mv "$out/runs.jsonl.new" "$out/runs.jsonl"
+else
 gen=(--out "$out")
 if [ -n "$seeds" ]; then gen+=(--seed-list "$seeds"); else gen+=(--seeds "$nseeds"); fi
 if [ -n "$cells" ]; then
@@ -84,6 +103,7 @@ tail -n +2 "$out/cells.tsv" | cut -f 1,4 > "$out/suite-runs.tsv"
 "$here/pipelines/sweep.sh" --runs "$out/suite-runs.tsv" --jobs "$jobs" --out "$out" \
   "${sweep_args[@]}"
 [ -n "$dry" ] && exit 0
+fi
 
 # suite.csv: runs.jsonl (one line per run, sweep.sh) joined with cells.tsv on the file.
 jq -rs --rawfile cells "$out/cells.tsv" '
