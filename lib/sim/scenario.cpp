@@ -359,6 +359,7 @@ void parseSensor(const Node& n, ScenarioSensor& out) {
   if (n.has("link")) c.link = n["link"].string();
   if (n.has("offset")) {
     const Node o = n["offset"];
+    out.has_offset = true;
     o.allowOnly({"position", "orientation"});
     if (o.has("position")) {
       const std::vector<double> p = o["position"].numbers(3);

@@ -64,6 +64,7 @@ struct ScenarioTerrain {
 struct ScenarioSensor {
   bool enabled = true;
   DepthSensorConfig config;  // config.link empty: the robot's camera optical frame
+  bool has_offset = false;   // sensor.offset given (without a link and a camera link: on the base)
 };
 
 struct VelocityCommandEntry {

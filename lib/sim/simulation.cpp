@@ -21,6 +21,7 @@
 #include "stride/sim/heightfield.hpp"
 #include "stride/sim/heightfield_ray_caster.hpp"
 #include "stride/sim/multibody_builder.hpp"
+#include "stride/sim/sensor_mount.hpp"
 #include "stride/sim/world.hpp"
 
 namespace stride::sim {
@@ -203,12 +204,22 @@ Simulation::Simulation(const Scenario& scenario)
   if (s.sensor.enabled) {
     DepthSensorConfig config = s.sensor.config;
     m.sensor_link = config.link.empty() ? findCameraLink(*m.mb) : m.mb->findLink(config.link);
-    if (m.sensor_link < 0)
-      throw ScenarioError("sensor.link",
-                          config.link.empty()
-                              ? "the robot has no link named *optical* or *camera*; name one or "
-                                "set sensor.enabled: false"
-                              : "the robot has no link " + config.link);
+    if (m.sensor_link < 0 && !config.link.empty())
+      throw ScenarioError("sensor.link", "the robot has no link " + config.link);
+    if (m.sensor_link < 0) {
+      // No camera link: on the base, at the scenario's offset if it gives one, else at the
+      // guessed mount (sensor_mount.hpp), which the caller is told about.
+      const SensorMount mount = defaultSensorMount(model);
+      m.sensor_link = m.mb->findLink(mount.link);
+      if (!s.sensor.has_offset) {
+        config.link_T_sensor = mount.link_T_sensor;
+        const Vector3 p = mount.link_T_sensor.translation();
+        sensor_mount_warning_ =
+            "the robot has no link named *optical* or *camera*: the depth sensor is mounted on " +
+            mount.link + " at (" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) +
+            ") m, looking forward 30 deg down (set sensor.link or sensor.offset to choose)";
+      }
+    }
     m.sensor_link_name = m.mb->links()[m.sensor_link].name;
     config.link = m.sensor_link_name;
     m.sensor = std::make_unique<DepthSensor>(config);

@@ -85,6 +85,9 @@ class Simulation {
   void capture(std::vector<float>& points_s, Isometry3& w_T_s);
   const DepthSensorConfig& sensorConfig() const;
   const std::string& sensorLink() const;
+  // Non-empty when the robot has no camera link and the scenario neither names a link nor gives
+  // an offset, so the sensor sits at the guessed mount (sensor_mount.hpp): one line saying where.
+  const std::string& sensorMountWarning() const { return sensor_mount_warning_; }
   // The velocity command that starts at tick k, or null.
   const VelocityCommandEntry* commandChange() const;
   // Ground truth at t_k.
@@ -128,6 +131,7 @@ class Simulation {
   std::vector<SimEvent> events_;
   std::uint64_t clouds_ = 0;
   std::uint64_t fallback_rays_ = 0;
+  std::string sensor_mount_warning_;
 };
 
 }  // namespace stride::sim

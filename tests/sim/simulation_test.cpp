@@ -100,6 +100,23 @@ TEST_P(Robots, HoldStandsTenSecondsOnATenDegreeSlope) {
 
 INSTANTIATE_TEST_SUITE_P(ExampleRobots, Robots, ::testing::Values("anymal_class", "small_quad"));
 
+// The example robots that come without a robot config stand by their URDF alone. light_quad's
+// shank and foot weigh 84 g (about 1.5e-3 kg m^2 about the knee): the default hold damping of
+// 8 N m s/rad is unstable at the 1200 Hz step (kd dt / I > 2), so it holds with kd = 1.
+class RobotsByUrdfAlone : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RobotsByUrdfAlone, HoldStandsTenSecondsOnFlatGround) {
+  const std::string gains = GetParam() == "light_quad" ? "hold: {kp: 300, kd: 1}\n" : "";
+  const HoldRun r =
+      hold(scenario("robot:\n  urdf: ../robots/" + GetParam() + ".urdf\n" + gains), 10.0);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT((r.end - r.settled).norm(), 0.01);
+  EXPECT_LT(r.weight_error, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleRobots, RobotsByUrdfAlone,
+                         ::testing::Values("light_quad", "heavy_quad"));
+
 TEST(Simulation, SlidesDownASlopeWithLowFriction) {
   // mu = 0.05 < tan 10 deg = 0.18: the feet cannot hold; mu = 0.8 holds (test above).
   const HoldRun r = hold(scenario(robotYaml("anymal_class") + slope(10.0, 0.05)), 2.0);
@@ -203,6 +220,57 @@ TEST(Simulation, CameraPoseIsTheOpticalFramesKinematics) {
     EXPECT_GT(p.z(), -1e-5);
   }
   EXPECT_GT(on_ground, static_cast<int>(points.size() / 3) * 8 / 10);
+}
+
+// light_quad has no camera link: the sensor goes on the front face of its body's collision box
+// (0.38 x 0.098 x 0.10 m, centred on the body frame), looking forward 30 degrees down.
+TEST(Simulation, RobotWithoutCameraLinkGetsTheGuessedMount) {
+  Scenario s = scenario("robot:\n  urdf: ../robots/light_quad.urdf\n");
+  s.sensor.config.add_noise = false;
+  Simulation sim(s);
+  EXPECT_EQ(sim.sensorLink(), "body");
+  EXPECT_NE(sim.sensorMountWarning().find("mounted on body at (0.190, 0.000, 0.000) m"),
+            std::string::npos)
+      << sim.sensorMountWarning();
+  std::vector<float> points;
+  Isometry3 w_T_s;
+  sim.capture(points, w_T_s);
+  const robot::RobotModel& model = sim.model();
+  const RobotState& st = sim.state();
+  robot::KinematicsWorkspace kin(model);
+  robot::computeForwardKinematics(
+      model, kin,
+      robot::makeConfiguration(model, st.base_position, st.base_orientation, st.joint_position));
+  const Isometry3 w_T_body = robot::getFramePose(model, kin, model.findFrame("body"));
+  const double c = std::cos(std::numbers::pi / 6), sn = std::sin(std::numbers::pi / 6);
+  EXPECT_NEAR((w_T_s.translation() - w_T_body * Vector3(0.19, 0.0, 0.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((w_T_s.linear().col(2) - w_T_body.linear() * Vector3(c, 0.0, -sn)).norm(), 0.0,
+              1e-12);  // optical axis: forward, 30 degrees down
+  EXPECT_NEAR((w_T_s.linear().col(0) - w_T_body.linear() * Vector3(0.0, -1.0, 0.0)).norm(), 0.0,
+              1e-12);  // image x: the robot's right
+  // The camera sits on its own body's box and sees past it: the ground in front, nothing at the
+  // camera, most points on the flat ground.
+  ASSERT_GT(points.size(), 3u * 1000);
+  int on_ground = 0;
+  for (std::size_t i = 0; i < points.size(); i += 3) {
+    const Vector3 p_s(points[i], points[i + 1], points[i + 2]);
+    EXPECT_GT(p_s.norm(), 0.05);
+    if (std::abs((w_T_s * p_s).z()) < 1e-5) ++on_ground;
+  }
+  EXPECT_GT(on_ground, static_cast<int>(points.size() / 3) * 8 / 10);
+
+  // An offset without a link places the camera on the base without guessing; a robot with a
+  // camera link is not warned about.
+  Scenario with_offset = s;
+  with_offset.sensor.has_offset = true;
+  with_offset.sensor.config.link_T_sensor = Isometry3::Identity();
+  with_offset.sensor.config.link_T_sensor.translation() = Vector3(0.1, 0.0, 0.05);
+  Simulation placed(with_offset);
+  EXPECT_EQ(placed.sensorLink(), "body");
+  EXPECT_TRUE(placed.sensorMountWarning().empty());
+  placed.capture(points, w_T_s);
+  EXPECT_NEAR((w_T_s.translation() - w_T_body * Vector3(0.1, 0.0, 0.05)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(Simulation(scenario(robotYaml("anymal_class"))).sensorMountWarning().empty());
 }
 
 TEST(Simulation, SensorFiresAtItsRate) {

@@ -166,6 +166,8 @@ void run(tool::Tool& t, const Options& o) {
         (o.scenario.empty() ? std::string("scenario") : o.scenario) + ": " + e.what());
   }
   sim::Simulation& sim = *sim_ptr;
+  if (!sim.sensorMountWarning().empty())
+    tool::diagnostic(t.name(), "warning: " + sim.sensorMountWarning());
 
   // Outputs: the pipeline (controller or stdout), stdout as a record, the --record file.
   const io::Encoding encoding = flags.json ? io::Encoding::Json : io::Encoding::Binary;
