@@ -65,6 +65,80 @@ bool segmentHitsBox(const OrientedBox& box, const Vector3& origin, const Vector3
   return true;
 }
 
+bool shapeContains(const BodyShape& shape, const Vector3& p, double tolerance) {
+  const Vector3 l = shape.w_T_shape.inverse() * p;
+  const Vector3& h = shape.half_extents;
+  switch (shape.type) {
+    case BodyShape::Type::kBox:
+      return (l.array().abs() <= h.array() + tolerance).all();
+    case BodyShape::Type::kSphere:
+      return l.norm() <= h.x() + tolerance;
+    case BodyShape::Type::kCylinder:
+      return l.head<2>().norm() <= h.x() + tolerance && std::abs(l.z()) <= h.z() + tolerance;
+  }
+  return false;
+}
+
+namespace {
+
+// Intersects [t0, t1] with the slab |o + t d| <= h of one axis; false when it becomes empty.
+bool clipToSlab(double o, double d, double h, double& t0, double& t1) {
+  if (d == 0.0) return std::abs(o) <= h;
+  double ta = (-h - o) / d, tb = (h - o) / d;
+  if (ta > tb) std::swap(ta, tb);
+  t0 = std::max(t0, ta);
+  t1 = std::min(t1, tb);
+  return t0 <= t1;
+}
+
+}  // namespace
+
+bool rayEntersShape(const BodyShape& shape, const Vector3& origin, const Vector3& direction,
+                    double max_distance, double& t) {
+  const Matrix3 R_t = shape.w_T_shape.linear().transpose();
+  const Vector3 o = R_t * (origin - shape.w_T_shape.translation());
+  const Vector3 d = R_t * direction;
+  const Vector3& h = shape.half_extents;
+  double t0 = 0.0, t1 = max_distance;
+  switch (shape.type) {
+    case BodyShape::Type::kBox:
+      for (int i = 0; i < 3; ++i)
+        if (!clipToSlab(o[i], d[i], h[i], t0, t1)) return false;
+      break;
+    case BodyShape::Type::kSphere: {
+      // |o + t d|^2 = r^2 with |d| = 1: t^2 + 2 b t + c = 0.
+      const double b = o.dot(d), c = o.squaredNorm() - h.x() * h.x();
+      const double disc = b * b - c;
+      if (disc < 0.0) return false;
+      const double root = std::sqrt(disc);
+      t0 = std::max(t0, -b - root);
+      t1 = std::min(t1, -b + root);
+      if (t0 > t1) return false;
+      break;
+    }
+    case BodyShape::Type::kCylinder: {
+      // The side: |(o + t d)_xy|^2 = r^2, a t^2 + 2 b t + c = 0; then the caps' slab in z.
+      const double a = d.head<2>().squaredNorm();
+      const double b = o.head<2>().dot(d.head<2>());
+      const double c = o.head<2>().squaredNorm() - h.x() * h.x();
+      if (a == 0.0) {
+        if (c > 0.0) return false;  // parallel to the axis, outside the side
+      } else {
+        const double disc = b * b - a * c;
+        if (disc < 0.0) return false;
+        const double root = std::sqrt(disc);
+        t0 = std::max(t0, (-b - root) / a);
+        t1 = std::min(t1, (-b + root) / a);
+        if (t0 > t1) return false;
+      }
+      if (!clipToSlab(o.z(), d.z(), h.z(), t0, t1)) return false;
+      break;
+    }
+  }
+  t = t0;
+  return true;
+}
+
 DepthSensor::DepthSensor(const DepthSensorConfig& config) : config_(config) {
   if (config_.width <= 0 || config_.height <= 0)
     throw std::invalid_argument("depth sensor: resolution must be positive");
@@ -200,6 +274,43 @@ DepthCaptureStats DepthSensor::capture(const Isometry3& w_T_s, const Heightfield
         const double limit = found ? range + kTerrainSlack : config_.max_range;
         if (exact->cast(o, d, limit, body_range) && (!found || body_range < range)) {
           range = body_range;
+          found = true;
+        }
+      }
+    }
+    if (found && emit(i, range, seed, frame, points_s)) ++stats.points;
+  }
+  return stats;
+}
+
+DepthCaptureStats DepthSensor::capture(const Isometry3& w_T_s, const HeightfieldRayCaster& terrain,
+                                       std::span<const BodyShape> shapes, std::uint64_t seed,
+                                       std::uint64_t frame, std::vector<float>& points_s) {
+  points_s.clear();
+  const Matrix3 R = w_T_s.linear();
+  const Vector3 o = w_T_s.translation();
+  seen_.clear();
+  grown_.clear();
+  for (const BodyShape& shape : shapes) {
+    if (shapeContains(shape, o, kHousingTolerance)) continue;
+    seen_.push_back(shape);
+    // The box enclosing the shape, for the image rectangle (exact: the test below is exact).
+    grown_.push_back(OrientedBox{shape.w_T_shape, shape.half_extents});
+  }
+  if (!seen_.empty()) markCandidates(w_T_s, grown_);
+  DepthCaptureStats stats;
+  stats.rays = pixelCount();
+  RayHit hit;
+  for (int i = 0; i < stats.rays; ++i) {
+    const Vector3 d = R * rays_[i].direction;
+    bool found = terrain.cast(o, d, config_.max_range, hit);
+    double range = found ? hit.distance : config_.max_range;
+    if (!seen_.empty() && mask_[i]) {
+      ++stats.body_rays;
+      for (const BodyShape& shape : seen_) {
+        double t;
+        if (rayEntersShape(shape, o, d, range, t) && (!found || t < range)) {
+          range = t;
           found = true;
         }
       }

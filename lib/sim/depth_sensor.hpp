@@ -60,6 +60,26 @@ struct OrientedBox {
   Vector3 half_extents = Vector3::Zero();
 };
 
+// One primitive of a body in W: a robot link's collision shape or a box of the scenario. The
+// simulation's bodies are all of these three kinds (lib/sim/multibody_builder.hpp), so the
+// sensor intersects them exactly itself rather than through Bullet's rayTest.
+struct BodyShape {
+  enum class Type { kBox, kSphere, kCylinder };
+  Type type = Type::kBox;
+  Isometry3 w_T_shape = Isometry3::Identity();
+  // box: half edges; sphere: (r, r, r); cylinder: (r, r, half length), its axis along z.
+  Vector3 half_extents = Vector3::Zero();
+};
+
+// Does p lie in the shape, or within `tolerance` (m) of it?
+bool shapeContains(const BodyShape& shape, const Vector3& p, double tolerance = 0.0);
+// Where the ray origin + t direction (unit) first enters the shape, t in [0, max_distance]:
+// false when it misses. Exact (slabs for the box, quadrics for the sphere and the cylinder's
+// side, planes for its caps). An origin inside the shape gives t = 0 (the sensor drops the
+// shapes that hold the camera before it asks).
+bool rayEntersShape(const BodyShape& shape, const Vector3& origin, const Vector3& direction,
+                    double max_distance, double& t);
+
 // The exact answer for one ray over the bodies (implemented with Bullet's rayTest). It may
 // include the terrain or not: capture() keeps the nearer of its hit and the terrain caster's.
 class RayQuery {
@@ -74,6 +94,7 @@ struct DepthCaptureStats {
   int rays = 0;       // rays cast
   int points = 0;     // points returned
   int fallbacks = 0;  // rays answered by the RayQuery
+  int body_rays = 0;  // rays intersected with the body shapes (capture with shapes)
 };
 
 class DepthSensor {
@@ -95,6 +116,17 @@ class DepthSensor {
   DepthCaptureStats capture(const Isometry3& w_T_s, const HeightfieldRayCaster& terrain,
                             std::span<const OrientedBox> bodies, const RayQuery* exact,
                             std::uint64_t seed, std::uint64_t frame, std::vector<float>& points_s);
+
+  // The same with the bodies given as their primitive shapes, intersected exactly here: rays
+  // near a shape (found by projecting its enclosing box into the image, as above) are cut at
+  // their first entry into one. Shapes that hold the camera (within kHousingTolerance) are
+  // ignored: a ray that starts inside a convex shape leaves it and never meets it again, and a
+  // camera does not see its own housing. No ray goes to Bullet.
+  DepthCaptureStats capture(const Isometry3& w_T_s, const HeightfieldRayCaster& terrain,
+                            std::span<const BodyShape> shapes, std::uint64_t seed,
+                            std::uint64_t frame, std::vector<float>& points_s);
+  // How close to a shape's surface (m) the camera counts as inside it: a mount on a face.
+  static constexpr double kHousingTolerance = 1e-3;
 
   // The cloud `exact` alone gives (every ray through it; with a query that includes the
   // terrain, Bullet's own answer), for tests and benchmarks.
@@ -120,6 +152,7 @@ class DepthSensor {
   std::vector<Ray> rays_;
   std::vector<std::uint8_t> mask_;  // per pixel: 1 when the ray may meet a body
   std::vector<OrientedBox> grown_;  // the bodies' boxes grown by Bullet's ray-test tolerance
+  std::vector<BodyShape> seen_;     // the shapes that do not hold the camera
 };
 
 // Standard normal draws n[0..3] for (seed, frame, pixel), from a counter-based hash and

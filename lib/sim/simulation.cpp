@@ -63,7 +63,7 @@ struct Simulation::Impl {
   std::vector<const btCollisionObject*> feet;  // per leg: the foot link's collider
   std::vector<int> foot_link;                  // per leg: index into mb->links()
   VectorX tau_max, damping, q, qd, tau;
-  std::vector<OrientedBox> bodies;
+  std::vector<BodyShape> shapes;   // the bodies' primitives, for the depth sensor
   std::vector<Vector3> force_sum;  // per leg, over a tick's steps
   int steps_per_tick = 1;
   double dt = 0.0;
@@ -267,11 +267,11 @@ void Simulation::capture(std::vector<float>& points_s, Isometry3& w_T_s) {
   Impl& m = *impl_;
   if (!m.sensor) throw std::logic_error("simulation: capture without a sensor");
   w_T_s = m.mb->linkPose(m.sensor_link) * m.sensor->config().link_T_sensor;
-  m.world->bodyBoxes(w_T_s.translation(), m.bodies);
-  const DepthCaptureStats stats = m.sensor->capture(
-      w_T_s, *m.caster, m.bodies, &m.world->rayQuery(), scenario_.seed, clouds_, points_s);
+  m.world->bodyShapes(m.shapes);
+  const DepthCaptureStats stats =
+      m.sensor->capture(w_T_s, *m.caster, m.shapes, scenario_.seed, clouds_, points_s);
   ++clouds_;
-  fallback_rays_ += static_cast<std::uint64_t>(stats.fallbacks);
+  body_rays_ += static_cast<std::uint64_t>(stats.body_rays);
 }
 
 const DepthSensorConfig& Simulation::sensorConfig() const {

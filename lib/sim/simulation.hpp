@@ -108,9 +108,9 @@ class Simulation {
   void advance();
   const std::vector<SimEvent>& events() const { return events_; }
 
-  // Clouds taken so far and rays the depth sensor handed to Bullet.
+  // Clouds taken so far and rays the depth sensor intersected with the bodies' shapes.
   std::uint64_t cloudsTaken() const { return clouds_; }
-  std::uint64_t fallbackRays() const { return fallback_rays_; }
+  std::uint64_t bodyRays() const { return body_rays_; }
 
  private:
   struct Impl;
@@ -130,7 +130,7 @@ class Simulation {
   JointTargets hold_;
   std::vector<SimEvent> events_;
   std::uint64_t clouds_ = 0;
-  std::uint64_t fallback_rays_ = 0;
+  std::uint64_t body_rays_ = 0;
   std::string sensor_mount_warning_;
 };
 

@@ -377,6 +377,53 @@ void World::bodyBoxes(const Vector3& inside, std::vector<OrientedBox>& out) cons
   }
 }
 
+namespace {
+
+void addBodyShape(const btCollisionShape& shape, const btTransform& w_T_shape,
+                  std::vector<BodyShape>& out) {
+  BodyShape b;
+  b.w_T_shape = fromBt(w_T_shape);
+  switch (shape.getShapeType()) {
+    case BOX_SHAPE_PROXYTYPE:
+      b.type = BodyShape::Type::kBox;
+      b.half_extents = fromBt(static_cast<const btBoxShape&>(shape).getHalfExtentsWithMargin());
+      break;
+    case SPHERE_SHAPE_PROXYTYPE:
+      b.type = BodyShape::Type::kSphere;
+      b.half_extents.setConstant(static_cast<const btSphereShape&>(shape).getRadius());
+      break;
+    case CYLINDER_SHAPE_PROXYTYPE: {
+      const auto& cylinder = static_cast<const btCylinderShape&>(shape);
+      if (cylinder.getUpAxis() != 2)
+        throw std::logic_error("world: only cylinders along z (btCylinderShapeZ) are supported");
+      b.type = BodyShape::Type::kCylinder;
+      b.half_extents = fromBt(cylinder.getHalfExtentsWithMargin());
+      break;
+    }
+    case COMPOUND_SHAPE_PROXYTYPE: {
+      const auto& compound = static_cast<const btCompoundShape&>(shape);
+      for (int i = 0; i < compound.getNumChildShapes(); ++i)
+        addBodyShape(*compound.getChildShape(i), w_T_shape * compound.getChildTransform(i), out);
+      return;
+    }
+    default:
+      throw std::logic_error("world: a body shape that is not a box, sphere or cylinder");
+  }
+  out.push_back(b);
+}
+
+}  // namespace
+
+void World::bodyShapes(std::vector<BodyShape>& out) const {
+  out.clear();
+  const btCollisionObjectArray& objects = impl_->world.getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btCollisionObject* object = objects[i];
+    if (object == impl_->terrain_body.get()) continue;
+    addBodyShape(*object->getCollisionShape(), object->getWorldTransform(), out);
+  }
+}
+
 const RayQuery& World::rayQuery() const {
   return *impl_;
 }

@@ -89,6 +89,9 @@ class World {
   // Every collision object except the terrain as an enclosing box, in W, skipping those whose
   // box contains `inside` (the camera's own housing). For the depth sensor.
   void bodyBoxes(const Vector3& inside, std::vector<OrientedBox>& out) const;
+  // Every collision object except the terrain as its primitives (each child of a link's compound
+  // shape, each box) in W, for the depth sensor's exact intersection.
+  void bodyShapes(std::vector<BodyShape>& out) const;
   // Bullet's rayTest over every object but the terrain (the depth sensor casts against the
   // heightfield itself), skipping those whose box contains the ray's origin.
   const RayQuery& rayQuery() const;

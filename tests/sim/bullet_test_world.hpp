@@ -55,6 +55,30 @@ class BulletTestWorld : public RayQuery {
     return OrientedBox{w_T_box, half_extents};
   }
 
+  // A static box, sphere or cylinder (along z) as Bullet's own shape; returns it.
+  BodyShape addShape(const BodyShape& body) {
+    Box b;
+    if (body.type == BodyShape::Type::kSphere) {
+      b.shape = std::make_unique<btSphereShape>(body.half_extents.x());
+    } else if (body.type == BodyShape::Type::kCylinder) {
+      b.shape = std::make_unique<btCylinderShapeZ>(toBt(body.half_extents));
+    } else {
+      b.shape = std::make_unique<btBoxShape>(toBt(body.half_extents));
+    }
+    // Bullet's default margins, as the simulation's robot has (Bullet's convex ray test with
+    // a zero margin misses many hits).
+    b.object = std::make_unique<btCollisionObject>();
+    b.object->setCollisionShape(b.shape.get());
+    btTransform t;
+    const Eigen::Quaterniond q(body.w_T_shape.linear());
+    t.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+    t.setOrigin(toBt(body.w_T_shape.translation()));
+    b.object->setWorldTransform(t);
+    world_.addCollisionObject(b.object.get());
+    boxes_.push_back(std::move(b));
+    world_.updateAabbs();
+    return body;
+  }
   bool cast(const Vector3& origin, const Vector3& direction, double max_distance,
             double& distance) const override {
     const btVector3 from = toBt(origin), to = toBt(origin + max_distance * direction);
@@ -70,7 +94,7 @@ class BulletTestWorld : public RayQuery {
 
  private:
   struct Box {
-    std::unique_ptr<btBoxShape> shape;
+    std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btCollisionObject> object;
   };
   btDefaultCollisionConfiguration configuration_;

@@ -2,12 +2,16 @@
 // points deviate from the true hit by the noise model's sigmas (along and across the ray);
 // no point where nothing is hit; the optical frame convention (z forward, x right, y down);
 // the same seed and frame give the same cloud; and with boxes in view the fast path returns
-// exactly the cloud Bullet's rayTest alone gives (the reference), noise included.
+// exactly the cloud Bullet's rayTest alone gives (the reference), noise included. The exact
+// ray-shape intersections (box, sphere, cylinder) are the first point inside the shape found by
+// marching along random rays; a camera inside a shape sees past it: its cloud is the one Bullet gives from where each ray
+// leaves the shape.
 #include "stride/sim/depth_sensor.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "bullet_test_world.hpp"
 #include "stride/sim/heightfield.hpp"
@@ -250,6 +254,140 @@ TEST(DepthSensor, BodiesInViewNeverLoseWhatBulletSees) {
   std::vector<float> blind;
   sensor.capture(w_T_s, caster, {}, nullptr, 3, 2, blind);
   EXPECT_NE(blind, points);
+}
+
+// A heightfield far from everything: a Bullet world for shapes alone.
+Heightfield farAwayField() {
+  Terrain t;
+  t.add(Flat{0.0});
+  return Heightfield::sample(
+      t, Heightfield::covering(Position(100.0, 100.0), Position(0.2, 0.2), 0.1));
+}
+
+Isometry3 randomPose(std::mt19937& rng, const Vector3& centre) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Isometry3 T = Isometry3::Identity();
+  T.linear() = Quaternion(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  T.translation() = centre;
+  return T;
+}
+
+// Against an independent truth, marching along each ray in 0.5 mm steps with the point-in-shape
+// test: a hit is the first point inside the shape, a miss has none.
+TEST(DepthSensor, ShapeIntersectionsAreTheFirstPointInside) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  const Vector3 centre(0.0, 0.0, 2.0);
+  constexpr double kStep = 5e-4, kLength = 1.2;
+  for (const BodyShape::Type type :
+       {BodyShape::Type::kBox, BodyShape::Type::kSphere, BodyShape::Type::kCylinder}) {
+    SCOPED_TRACE(static_cast<int>(type));
+    BodyShape shape;
+    shape.type = type;
+    shape.w_T_shape = randomPose(rng, centre);
+    shape.half_extents = type == BodyShape::Type::kBox      ? Vector3(0.2, 0.1, 0.05)
+                         : type == BodyShape::Type::kSphere ? Vector3(0.12, 0.12, 0.12)
+                                                            : Vector3(0.08, 0.08, 0.15);
+    int hits = 0, rays = 0;
+    while (rays < 1000) {
+      const Vector3 origin = centre + Vector3(u(rng), u(rng), u(rng));
+      if (shapeContains(shape, origin, 1e-3)) continue;
+      // Aimed at a point near the shape, so that about half the rays hit.
+      const Vector3 d = (centre + 0.4 * Vector3(u(rng), u(rng), u(rng)) - origin).normalized();
+      ++rays;
+      double first = -1.0;  // the first marching point inside
+      for (double s = 0.0; s <= kLength && first < 0.0; s += kStep)
+        if (shapeContains(shape, origin + s * d)) first = s;
+      double t = 0.0;
+      const bool hit = rayEntersShape(shape, origin, d, kLength, t);
+      if (first >= 0.0) {
+        ASSERT_TRUE(hit) << "ray " << rays << " enters at " << first;
+        EXPECT_LE(t, first + 1e-9);
+        EXPECT_GT(t, first - kStep - 1e-9);
+        ++hits;
+      } else if (hit) {
+        // Only a ray grazing the shape, inside it for less than a step, may hit unseen.
+        EXPECT_TRUE(shapeContains(shape, origin + t * d, 1e-9));
+      }
+    }
+    EXPECT_GT(hits, 300);
+  }
+}
+
+TEST(DepthSensor, CameraInsideAShapeSeesPastIt) {
+  const Heightfield hf = stepField(0.03);
+  const HeightfieldRayCaster caster(hf);
+  // The housing the camera sits in (like a robot's base box), and a box, a sphere and a
+  // cylinder in view (like the robot's legs and an obstacle).
+  BodyShape housing;
+  housing.w_T_shape.translation() = Vector3(0.2, 0.0, 0.6);
+  housing.half_extents = Vector3(0.25, 0.12, 0.1);
+  std::vector<BodyShape> others(3);
+  others[0].w_T_shape.translation() = Vector3(1.4, 0.2, 0.3);
+  others[0].half_extents = Vector3(0.15, 0.1, 0.15);
+  others[1].type = BodyShape::Type::kSphere;
+  others[1].w_T_shape.translation() = Vector3(0.7, -0.25, 0.35);
+  others[1].half_extents.setConstant(0.06);
+  others[2].type = BodyShape::Type::kCylinder;
+  others[2].w_T_shape = Isometry3(Eigen::AngleAxisd(0.4, Vector3::UnitX()));
+  others[2].w_T_shape.translation() = Vector3(0.6, 0.2, 0.45);
+  others[2].half_extents = Vector3(0.05, 0.05, 0.12);
+  std::vector<BodyShape> all = others;
+  all.push_back(housing);
+
+  test::BulletTestWorld scene(hf);  // terrain and the shapes in view, not the housing
+  for (const BodyShape& b : others) scene.addShape(b);
+  const Heightfield far = farAwayField();
+  test::BulletTestWorld alone(far);  // the housing alone
+  alone.addShape(housing);
+
+  DepthSensorConfig c;
+  c.add_noise = false;
+  DepthSensor sensor(c);
+  const Isometry3 w_T_s = cameraPose(Vector3(0.36, 0.0, 0.6), Vector3(1.0, 0.0, -0.7));
+  ASSERT_TRUE(shapeContains(housing, w_T_s.translation()));
+  std::vector<float> points;
+  const DepthCaptureStats stats = sensor.capture(w_T_s, caster, all, 3, 2, points);
+  EXPECT_EQ(stats.fallbacks, 0);
+  EXPECT_GT(stats.body_rays, 0);
+
+  // The reference per pixel: where the ray leaves the housing (Bullet, casting back from
+  // outside it), then Bullet's rayTest over the terrain and the shapes in view from there.
+  constexpr double kBack = 1.0;  // farther than the housing's diagonal
+  int emitted = 0, agree = 0, differ = 0, body_first = 0;
+  for (int i = 0; i < sensor.pixelCount(); ++i) {
+    const Vector3 o = w_T_s.translation();
+    const Vector3 d = w_T_s.linear() * sensor.rayDirection(i);
+    double back = 0.0;
+    ASSERT_TRUE(alone.cast(o + kBack * d, -d, kBack, back)) << "pixel " << i;
+    const double exit = kBack - back;
+    ASSERT_GT(exit, 0.0);  // every ray starts inside the housing: it alone would hide all
+    double rest = 0.0;
+    const bool hit = scene.cast(o + exit * d, d, c.max_range - exit, rest);
+    const double range = exit + rest;
+    RayHit terrain;
+    if (hit && !(caster.cast(o, d, c.max_range, terrain) && terrain.distance < range - 1e-3))
+      ++body_first;
+    const bool reference = hit && range >= c.min_range;
+    // The sensor's point of this pixel, if it has one: the next in the cloud along this ray.
+    bool mine = false;
+    double mine_range = 0.0;
+    if (3 * emitted + 2 < static_cast<int>(points.size())) {
+      const Vector3 p(points[3 * emitted], points[3 * emitted + 1], points[3 * emitted + 2]);
+      mine = p.normalized().dot(sensor.rayDirection(i)) > 1.0 - 1e-9;
+      mine_range = p.norm();
+    }
+    if (mine) ++emitted;
+    if (mine == reference && (!mine || std::abs(mine_range - range) < 5e-3)) {
+      ++agree;
+    } else {
+      ++differ;  // Bullet's edge tolerance at a shape's outline
+    }
+  }
+  EXPECT_EQ(emitted, stats.points);
+  EXPECT_GT(stats.points, sensor.pixelCount() / 2);
+  EXPECT_GT(body_first, 200);  // the shapes in view hide part of the terrain
+  EXPECT_LT(differ, sensor.pixelCount() / 200);
 }
 
 }  // namespace

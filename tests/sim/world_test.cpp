@@ -132,6 +132,20 @@ TEST(World, BodyBoxesAndRayQuerySeeTheBoxes) {
   EXPECT_NEAR(d, 0.9, 1e-3);
 }
 
+TEST(World, BodyShapesAreTheBoxesAsGiven) {
+  Flat ground;
+  World world(ground.hf, ground.terrain, WorldSettings{});
+  Isometry3 T(Eigen::AngleAxisd(0.3, Vector3::UnitZ()));
+  T.translation() = Vector3(1.0, 0.5, 0.4);
+  world.addBox(T, Vector3(0.1, 0.2, 0.3), 0.0);
+  std::vector<BodyShape> shapes;
+  world.bodyShapes(shapes);
+  ASSERT_EQ(shapes.size(), 1u);
+  EXPECT_EQ(shapes[0].type, BodyShape::Type::kBox);
+  EXPECT_NEAR((shapes[0].w_T_shape.matrix() - T.matrix()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((shapes[0].half_extents - Vector3(0.1, 0.2, 0.3)).norm(), 0.0, 1e-12);
+}
+
 TEST(World, IdenticalWorldsStepIdentically) {
   Terrain terrain;
   terrain.add(Rough{0.05, 0.3, 2});
