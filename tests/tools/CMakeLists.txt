@@ -92,3 +92,11 @@ if(TARGET wbc-step)
     add_dependencies(stride_test_tools_wbc_step simulate)
   endif()
 endif()
+
+# The example robots by their URDF alone and the per-robot example scenarios (parse and start).
+if(TARGET frames AND TARGET simulate)
+  stride_add_gtest(NAME stride_test_tools_example_robots SOURCES example_robots_test.cpp)
+  target_compile_definitions(stride_test_tools_example_robots PRIVATE
+    FRAMES_BINARY="$<TARGET_FILE:frames>" SIMULATE_BINARY="$<TARGET_FILE:simulate>")
+  add_dependencies(stride_test_tools_example_robots frames simulate)
+endif()

@@ -1,0 +1,25 @@
+# Stairs on light_quad (8 kg, FL/FR/RL/RR, no camera link (guessed mount)): up five 0.08 m stairs
+# with 0.20 m treads (stairs.yaml scaled), trot at 0.16 m/s.
+# Scaled from anymal_class by its leg length L = 0.405 m (thigh + shank, hip-pitch joint
+# to foot centre): lengths by L / 0.609, speeds by sqrt(L / 0.609) (Froude similarity).
+# The robot is given by its URDF alone (no robot config): every parameter is derived.
+robot:
+  urdf: ../../robots/light_quad.urdf
+  position: [0.0, 0.0]
+terrain:
+  center: [2.5, 0.0]
+  size: [9, 4.0]
+  resolution: 0.01
+  friction: 0.9
+  features:
+    - stairs: {x: 0.67, rise: 0.08, run: 0.2, count: 5}
+sensor:
+  rate: 20
+rates: {physics: 1200, control: 400}
+commands:
+  - {t: 0.0, gait: stand}
+  - {t: 1.0, v_x: 0.16, gait: trot}
+  - {t: 19.0, v_x: 0.0, gait: stand}
+duration: 20
+seed: 1
+goal: {x: [1.86, .inf]}
