@@ -4,8 +4,8 @@
 // the same seed and frame give the same cloud; and with boxes in view the fast path returns
 // exactly the cloud Bullet's rayTest alone gives (the reference), noise included. The exact
 // ray-shape intersections (box, sphere, cylinder) are the first point inside the shape found by
-// marching along random rays; a camera inside a shape sees past it: its cloud is the one Bullet gives from where each ray
-// leaves the shape.
+// marching along random rays; a camera inside a shape sees past it: its cloud is the one Bullet
+// gives from where each ray leaves the shape.
 #include "stride/sim/depth_sensor.hpp"
 
 #include <gtest/gtest.h>
