@@ -21,6 +21,7 @@
 #include "stride/sim/heightfield.hpp"
 #include "stride/sim/heightfield_ray_caster.hpp"
 #include "stride/sim/multibody_builder.hpp"
+#include "stride/sim/sensor_mount.hpp"
 #include "stride/sim/world.hpp"
 
 namespace stride::sim {
@@ -62,7 +63,7 @@ struct Simulation::Impl {
   std::vector<const btCollisionObject*> feet;  // per leg: the foot link's collider
   std::vector<int> foot_link;                  // per leg: index into mb->links()
   VectorX tau_max, damping, q, qd, tau;
-  std::vector<OrientedBox> bodies;
+  std::vector<BodyShape> shapes;   // the bodies' primitives, for the depth sensor
   std::vector<Vector3> force_sum;  // per leg, over a tick's steps
   int steps_per_tick = 1;
   double dt = 0.0;
@@ -203,12 +204,22 @@ Simulation::Simulation(const Scenario& scenario)
   if (s.sensor.enabled) {
     DepthSensorConfig config = s.sensor.config;
     m.sensor_link = config.link.empty() ? findCameraLink(*m.mb) : m.mb->findLink(config.link);
-    if (m.sensor_link < 0)
-      throw ScenarioError("sensor.link",
-                          config.link.empty()
-                              ? "the robot has no link named *optical* or *camera*; name one or "
-                                "set sensor.enabled: false"
-                              : "the robot has no link " + config.link);
+    if (m.sensor_link < 0 && !config.link.empty())
+      throw ScenarioError("sensor.link", "the robot has no link " + config.link);
+    if (m.sensor_link < 0) {
+      // No camera link: on the base, at the scenario's offset if it gives one, else at the
+      // guessed mount (sensor_mount.hpp), which the caller is told about.
+      const SensorMount mount = defaultSensorMount(model);
+      m.sensor_link = m.mb->findLink(mount.link);
+      if (!s.sensor.has_offset) {
+        config.link_T_sensor = mount.link_T_sensor;
+        const Vector3 p = mount.link_T_sensor.translation();
+        sensor_mount_warning_ =
+            "the robot has no link named *optical* or *camera*: the depth sensor is mounted on " +
+            mount.link + " at (" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) +
+            ") m, looking forward 30 deg down (set sensor.link or sensor.offset to choose)";
+      }
+    }
     m.sensor_link_name = m.mb->links()[m.sensor_link].name;
     config.link = m.sensor_link_name;
     m.sensor = std::make_unique<DepthSensor>(config);
@@ -259,11 +270,11 @@ void Simulation::capture(std::vector<float>& points_s, Isometry3& w_T_s) {
   Impl& m = *impl_;
   if (!m.sensor) throw std::logic_error("simulation: capture without a sensor");
   w_T_s = m.mb->linkPose(m.sensor_link) * m.sensor->config().link_T_sensor;
-  m.world->bodyBoxes(w_T_s.translation(), m.bodies);
-  const DepthCaptureStats stats = m.sensor->capture(
-      w_T_s, *m.caster, m.bodies, &m.world->rayQuery(), scenario_.seed, clouds_, points_s);
+  m.world->bodyShapes(m.shapes);
+  const DepthCaptureStats stats =
+      m.sensor->capture(w_T_s, *m.caster, m.shapes, scenario_.seed, clouds_, points_s);
   ++clouds_;
-  fallback_rays_ += static_cast<std::uint64_t>(stats.fallbacks);
+  body_rays_ += static_cast<std::uint64_t>(stats.body_rays);
 }
 
 const DepthSensorConfig& Simulation::sensorConfig() const {

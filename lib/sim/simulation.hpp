@@ -89,6 +89,9 @@ class Simulation {
   void capture(std::vector<float>& points_s, Isometry3& w_T_s);
   const DepthSensorConfig& sensorConfig() const;
   const std::string& sensorLink() const;
+  // Non-empty when the robot has no camera link and the scenario neither names a link nor gives
+  // an offset, so the sensor sits at the guessed mount (sensor_mount.hpp): one line saying where.
+  const std::string& sensorMountWarning() const { return sensor_mount_warning_; }
   // The velocity command that starts at tick k, or null.
   const VelocityCommandEntry* commandChange() const;
   // Ground truth at t_k.
@@ -109,9 +112,9 @@ class Simulation {
   void advance();
   const std::vector<SimEvent>& events() const { return events_; }
 
-  // Clouds taken so far and rays the depth sensor handed to Bullet.
+  // Clouds taken so far and rays the depth sensor intersected with the bodies' shapes.
   std::uint64_t cloudsTaken() const { return clouds_; }
-  std::uint64_t fallbackRays() const { return fallback_rays_; }
+  std::uint64_t bodyRays() const { return body_rays_; }
 
  private:
   struct Impl;
@@ -131,7 +134,8 @@ class Simulation {
   JointTargets hold_;
   std::vector<SimEvent> events_;
   std::uint64_t clouds_ = 0;
-  std::uint64_t fallback_rays_ = 0;
+  std::uint64_t body_rays_ = 0;
+  std::string sensor_mount_warning_;
 };
 
 }  // namespace stride::sim
