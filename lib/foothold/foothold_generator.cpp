@@ -18,11 +18,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Safety half-planes per leg: one (the side of its edge).
 constexpr int kHalfPlanesPerLeg = 1;
+// The stance shift of reach_over_stance is cut to this share of the polygon's width along it.
+constexpr double kMaxStanceShareOfReach = 0.8;
 
-const std::vector<Position>& checkedReach(const FootholdParams& params,
-                                          std::vector<Position>& storage) {
-  storage = params.reach_polygon.empty() ? octagonReachPolygon(0.2) : params.reach_polygon;
-  return storage;
+// Fills params.leg_reach_polygons (one per leg) from the common polygon when not given.
+const std::vector<std::vector<Position>>& checkedReach(FootholdParams& params, int legs) {
+  if (params.reach_polygon.empty()) params.reach_polygon = octagonReachPolygon(0.2);
+  if (params.leg_reach_polygons.empty()) {
+    params.leg_reach_polygons.assign(std::max(legs, 0), params.reach_polygon);
+  }
+  if (static_cast<int>(params.leg_reach_polygons.size()) != legs) {
+    throw std::invalid_argument("FootholdGenerator: leg_reach_polygons needs one entry per leg");
+  }
+  return params.leg_reach_polygons;
 }
 
 void checkParams(const FootholdParams& p, int legs) {
@@ -73,8 +81,7 @@ void FootholdInput::resize(int legs) {
 FootholdGenerator::FootholdGenerator(int legs, const FootholdParams& params)
     : legs_(legs),
       params_((checkParams(params, legs), params)),
-      qp_(legs, checkedReach(params, params_.reach_polygon), params.weights,
-          kHalfPlanesPerLeg * legs) {
+      qp_(legs, checkedReach(params_, legs), params.weights, kHalfPlanesPerLeg * legs) {
   result_.legs.resize(legs);
   last_stance_ = Matrix3X::Zero(3, legs);
   p_b_hip_ = Matrix3X::Zero(3, legs);
@@ -172,6 +179,25 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     const Position r_def = hip_p + (params_.default_offset.empty() ? Position::Zero().eval()
                                                                    : params_.default_offset[i]);
     const Position r_bee = r_def - plane_.toPlane(input.p_w_base + base_shift);
+    // The foothold must stay in reach while the commanded motion carries the hip on during the
+    // stance after the touch-down (Eq. 3.7's polygon, intersected with its own translate).
+    Position stance_shift = Position::Zero();
+    if (params_.reach_over_stance) {
+      stance_shift = plane_.directionToPlane(
+          commandedDisplacement(v_w_desired, omega_desired, input.stance_duration(i)));
+      // A shift as long as the polygon is wide along it would leave no foothold in reach at
+      // both ends (a command faster than the leg can follow): keep at least a fifth of it.
+      const double length = stance_shift.norm();
+      if (length > 0.0) {
+        const Position dir = stance_shift / length;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Position& v : params_.leg_reach_polygons[i]) {
+          lo = std::min(lo, dir.dot(v));
+          hi = std::max(hi, dir.dot(v));
+        }
+        stance_shift *= std::min(1.0, kMaxStanceShareOfReach * (hi - lo) / length);
+      }
+    }
     const double w_ff = params_.feedforward_scale * input.stance_duration(i);
     // Eq. 3.1
     const Position r_ff = feedForwardFoothold(r_def, r_bee, v_p_desired, omega_desired, w_ff);
@@ -201,9 +227,12 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
         // margin: its farthest vertex along the side's normal.
         auto reachable = [&](const Eigen::Vector2d& n, const Position& p_edge) {
           double best = -std::numeric_limits<double>::infinity();
-          for (const Position& vertex : params_.reach_polygon) {
+          for (const Position& vertex : params_.leg_reach_polygons[i]) {
             best = std::max(best, n.dot(origin_xy + R2 * (r_def + vertex) - p_edge));
           }
+          // The QP's polygon is the intersection with the translate by the stance shift: its
+          // reach along n is at most the smaller of the two.
+          best = std::min(best, best + n.dot(R2 * stance_shift));
           return best >= params_.safety_margin;
         };
         const bool near_ok = reachable(edge.edge_normal, edge.edge);
@@ -265,7 +294,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     const Position r_prev = has_previous_ ? plane_.toPlane(previous_.col(i)) : r_corr;
     // The reach polygon around r_Def (the nominal stance under the hip): around the bare hip,
     // the nominal stance offset alone used most of it, leaving little room for Eq. 3.1-3.2.
-    qp_.setLeg(i, r_def, r_corr, r_prev);
+    qp_.setLeg(i, r_def, r_corr, r_prev, stance_shift);
   }
 
   // Eq. 3.7

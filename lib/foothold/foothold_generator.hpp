@@ -57,6 +57,13 @@ struct FootholdParams {
   // default offset), counter-clockwise; empty: an octagon with inner radius 0.2 m
   // (octagonReachPolygon(0.2)).
   std::vector<Position> reach_polygon;
+  // Per leg, a reach polygon as above (the robot's, lib/robot's RobotParameters); empty: every
+  // leg uses reach_polygon. All of them need the same number of vertices.
+  std::vector<std::vector<Position>> leg_reach_polygons;
+  // The foothold stays inside the reach polygon at both ends of the stance that follows it:
+  // the polygon around r_Def and the same polygon moved by the commanded displacement over
+  // the stance duration (the hip's travel while the foot stands).
+  bool reach_over_stance = true;
   // Per leg, offset (P, m) of the default foothold from the projected hip; empty: none.
   std::vector<Position> default_offset;
 };

@@ -1,40 +1,53 @@
 #include "stride/foothold/foothold_qp.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace stride::foothold {
 
-FootholdQp::FootholdQp(int legs, const std::vector<Position>& reach_polygon,
+FootholdQp::FootholdQp(int legs, const std::vector<std::vector<Position>>& reach_polygons,
                        const FootholdQpWeights& weights, int max_extra)
     : legs_(legs),
       extra_max_(max_extra),
+      edges_(reach_polygons.empty() ? 0 : static_cast<int>(reach_polygons.front().size())),
       weights_(weights),
       factor_(2 * legs),
-      solver_(2 * legs, 0, legs * static_cast<int>(reach_polygon.size()) + max_extra) {
+      solver_(2 * legs, 0, legs * edges_ + max_extra) {
   if (legs <= 0 || max_extra < 0) throw std::invalid_argument("FootholdQp: bad sizes");
-  const int edges = static_cast<int>(reach_polygon.size());
+  if (static_cast<int>(reach_polygons.size()) != legs) {
+    throw std::invalid_argument("FootholdQp: one reach polygon per leg");
+  }
+  const int edges = edges_;
   if (edges < 3) throw std::invalid_argument("FootholdQp: reach polygon needs three vertices");
   if (!(weights.corrected.minCoeff() > 0.0) || !(weights.previous.minCoeff() >= 0.0)) {
     throw std::invalid_argument("FootholdQp: W_corr must be > 0 and W_prev >= 0");
   }
-  vertices_.resize(2, edges);
-  normals_.resize(2, edges);
-  normal_offsets_.resize(edges);
-  for (int k = 0; k < edges; ++k) vertices_.col(k) = reach_polygon[k];
-  for (int k = 0; k < edges; ++k) {
-    const Eigen::Vector2d e = vertices_.col((k + 1) % edges) - vertices_.col(k);
-    const double length = e.norm();
-    if (!(length > 0.0)) throw std::invalid_argument("FootholdQp: repeated reach polygon vertex");
-    // Outward normal of a counter-clockwise polygon: the edge turned clockwise.
-    normals_.col(k) = Eigen::Vector2d(e.y(), -e.x()) / length;
-    normal_offsets_(k) = normals_.col(k).dot(vertices_.col(k));
-  }
-  // Convex and counter-clockwise: every vertex on the inner side of every edge.
-  for (int k = 0; k < edges; ++k) {
-    for (int j = 0; j < edges; ++j) {
-      if (normals_.col(k).dot(vertices_.col(j)) > normal_offsets_(k) + 1e-12) {
-        throw std::invalid_argument(
-            "FootholdQp: reach polygon must be convex with vertices counter-clockwise");
+  normals_.assign(legs, Eigen::Matrix2Xd(2, edges));
+  normal_offsets_.assign(legs, Eigen::VectorXd(edges));
+  for (int leg = 0; leg < legs; ++leg) {
+    const std::vector<Position>& polygon = reach_polygons[leg];
+    if (static_cast<int>(polygon.size()) != edges) {
+      throw std::invalid_argument("FootholdQp: every leg's reach polygon needs as many vertices");
+    }
+    Eigen::Matrix2Xd& normals = normals_[leg];
+    Eigen::VectorXd& offsets = normal_offsets_[leg];
+    for (int k = 0; k < edges; ++k) {
+      const Eigen::Vector2d e = polygon[(k + 1) % edges] - polygon[k];
+      const double length = e.norm();
+      if (!(length > 0.0)) {
+        throw std::invalid_argument("FootholdQp: repeated reach polygon vertex");
+      }
+      // Outward normal of a counter-clockwise polygon: the edge turned clockwise.
+      normals.col(k) = Eigen::Vector2d(e.y(), -e.x()) / length;
+      offsets(k) = normals.col(k).dot(polygon[k]);
+    }
+    // Convex and counter-clockwise: every vertex on the inner side of every edge.
+    for (int k = 0; k < edges; ++k) {
+      for (int j = 0; j < edges; ++j) {
+        if (normals.col(k).dot(polygon[j]) > offsets(k) + 1e-12) {
+          throw std::invalid_argument(
+              "FootholdQp: reach polygon must be convex with vertices counter-clockwise");
+        }
       }
     }
   }
@@ -58,7 +71,7 @@ FootholdQp::FootholdQp(int legs, const std::vector<Position>& reach_polygon,
 }
 
 void FootholdQp::setLeg(int leg, const Position& hip_p, const Position& r_corr_p,
-                        const Position& r_prev_p) {
+                        const Position& r_prev_p, const Position& stance_shift_p) {
   const int edges = reachEdgeCount();
   // Eq. 3.8 and 3.9: c_i = -W_corr r_corr - W_prev r_prev (W diagonal, so W^T = W).
   g_.segment<2>(2 * leg) =
@@ -68,8 +81,9 @@ void FootholdQp::setLeg(int leg, const Position& hip_p, const Position& r_corr_p
   // Reach polygon around the hip: n_k . (xi - hip - v_k) <= 0.
   for (int k = 0; k < edges; ++k) {
     const int row = leg * edges + k;
-    D_.row(row).segment<2>(2 * leg) = normals_.col(k).transpose();
-    f_(row) = normal_offsets_(k) + normals_.col(k).dot(hip_p);
+    D_.row(row).segment<2>(2 * leg) = normals_[leg].col(k).transpose();
+    f_(row) = normal_offsets_[leg](k) + normals_[leg].col(k).dot(hip_p) +
+              std::min(0.0, normals_[leg].col(k).dot(stance_shift_p));
   }
 }
 

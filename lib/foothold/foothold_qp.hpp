@@ -6,6 +6,7 @@
 // optional half-planes (stride's safety constraints, which keep a foothold on the safe side of
 // a terrain edge). Q is constant (the diagonal weights), so its factor is computed once; a solve
 // allocates nothing. Solved by the Goldfarb-Idnani method of lib/qp.
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,19 +24,29 @@ struct FootholdQpWeights {
 
 class FootholdQp {
  public:
-  // reach_polygon: vertices (P, m) relative to the projected hip, counter-clockwise, convex, at
-  // least three. max_extra: half-planes per solve beyond the reach polygons. Throws
-  // std::invalid_argument on a polygon that is not convex and counter-clockwise or bad weights.
+  // reach_polygons: per leg, vertices (P, m) relative to the leg's reference point (setLeg),
+  // counter-clockwise, convex, at least three, the same count for every leg. max_extra:
+  // half-planes per solve beyond the reach polygons. Throws std::invalid_argument on a polygon
+  // that is not convex and counter-clockwise, unequal vertex counts or bad weights.
+  FootholdQp(int legs, const std::vector<std::vector<Position>>& reach_polygons,
+             const FootholdQpWeights& weights, int max_extra);
+  // The same polygon for every leg.
   FootholdQp(int legs, const std::vector<Position>& reach_polygon, const FootholdQpWeights& weights,
-             int max_extra);
+             int max_extra)
+      : FootholdQp(legs, std::vector<std::vector<Position>>(std::max(legs, 0), reach_polygon),
+                   weights, max_extra) {}
 
   int legCount() const { return legs_; }
   int variableCount() const { return 2 * legs_; }
-  int reachEdgeCount() const { return static_cast<int>(normals_.cols()); }
+  int reachEdgeCount() const { return edges_; }
 
   // Per-solve inputs. setLeg writes leg i's reach rows and cost; clearHalfPlanes before adding
-  // this solve's extra rows; addHalfPlane adds a . xi_leg <= b.
-  void setLeg(int leg, const Position& hip_p, const Position& r_corr_p, const Position& r_prev_p);
+  // this solve's extra rows; addHalfPlane adds a . xi_leg <= b. stance_shift_p: how far the
+  // reference point moves during the stance after the touch-down (P, m); the foothold must be in
+  // reach at both ends of it, the polygon intersected with itself shifted by it (each edge's
+  // half-plane tightened by min(0, n . shift): the polygons share their normals).
+  void setLeg(int leg, const Position& hip_p, const Position& r_corr_p, const Position& r_prev_p,
+              const Position& stance_shift_p = Position::Zero());
   void clearHalfPlanes() { extra_ = 0; }
   void addHalfPlane(int leg, const Eigen::Vector2d& a, double b);
   int halfPlaneCount() const { return extra_; }
@@ -53,18 +64,18 @@ class FootholdQp {
   double maxViolation() const;
   // True if xi_leg satisfies leg's reach rows within tolerance (m).
   bool insideReach(int leg, const Position& xi_p, double tolerance = 1e-9) const;
-  // The reach rows of the last setLeg for `leg`: normals (2 x edges) and offsets.
-  const Eigen::Matrix2Xd& reachNormals() const { return normals_; }
+  // Outward unit normals (2 x edges) of leg's reach polygon.
+  const Eigen::Matrix2Xd& reachNormals(int leg) const { return normals_[leg]; }
 
  private:
   int legs_;
   int extra_max_;
   int extra_ = 0;
   int inequalities_ = 0;
-  Eigen::Matrix2Xd vertices_;       // reach polygon around the hip
-  Eigen::Matrix2Xd normals_;        // outward unit normal of each edge
-  Eigen::VectorXd normal_offsets_;  // n_k . v_k
-  Eigen::Vector2d h_diag_;          // W_corr + W_prev
+  int edges_ = 0;                                // vertices of each reach polygon
+  std::vector<Eigen::Matrix2Xd> normals_;        // per leg, outward unit normal of each edge
+  std::vector<Eigen::VectorXd> normal_offsets_;  // per leg, n_k . v_k
+  Eigen::Vector2d h_diag_;                       // W_corr + W_prev
   FootholdQpWeights weights_;
   qp::HessianFactor factor_;
   qp::DenseQpSolver solver_;
