@@ -11,6 +11,7 @@ target_sources(stride PRIVATE
   robot_config.cpp
   robot_files.cpp
   robot_model.cpp
+  robot_parameters.cpp
   stance_torques.cpp
   urdf_loader.cpp)
 target_link_libraries(stride PRIVATE PkgConfig::URDFDOM yaml-cpp)

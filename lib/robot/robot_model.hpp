@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "stride/common/types.hpp"
+#include "stride/robot/robot_parameters.hpp"
 
 namespace stride::robot {
 
@@ -116,8 +117,11 @@ class RobotModel {
   const VectorX& jointUpperLimits() const { return q_max_; }  // rad or m (+inf if none)
   const VectorX& velocityLimits() const { return v_max_; }    // rad/s or m/s (+inf if none)
   const VectorX& torqueLimits() const { return tau_max_; }    // N m or N (+inf if none)
-  // The config's nominal stance (zero for joints it doesn't give), inside the limits.
+  // The nominal stance, inside the limits: the config's for the legs it gives, derived for the
+  // others (robot_parameters.hpp); joints of no leg at 0 clamped into their limits.
   const VectorX& nominalJointPositions() const { return q_nominal_; }
+  // Every robot-dependent parameter with its source (robot_parameters.hpp).
+  const RobotParameters& parameters() const { return parameters_; }
 
   double totalMass() const { return total_mass_; }
   // Hip-to-foot distance limits of Eq. 4.22, m.
@@ -127,6 +131,7 @@ class RobotModel {
 
  private:
   friend class RobotModelAssembler;  // urdf_loader.cpp
+  friend void applyParameterEntries(RobotModel& model, const std::vector<ParameterEntry>& entries);
   RobotModel() = default;
 
   std::string name_;
@@ -140,6 +145,7 @@ class RobotModel {
   double d_min_ = 0.0;
   double d_max_ = 0.0;
   double mu_ = 0.0;
+  RobotParameters parameters_;
 };
 
 }  // namespace stride::robot

@@ -531,6 +531,13 @@ class RobotModelAssembler {
     }
 
     applyConfig(config, model);
+    model.parameters_ = resolveRobotParameters(model, config);
+    for (int l = 0; l < model.numLegs(); ++l) {
+      const Leg& leg = model.legs_[l];
+      for (std::size_t k = 0; k < leg.joints.size(); ++k) {
+        model.q_nominal_(leg.joints[k]) = model.parameters_.legs[l].nominal_joints(k);
+      }
+    }
     return model;
   }
 

@@ -101,10 +101,13 @@ TEST(UrdfLoader, SmallQuadLegsAreFoundAndMappedFromFlFrRlRr) {
   EXPECT_GE(model.findFrame("imu_link"), 0);
   EXPECT_GE(model.findFrame("camera_front_optical"), 0);
   EXPECT_DOUBLE_EQ(model.leg(2).foot_radius, 0.02);
-  // Without the config: defaults, a zero stance clamped into the joint limits (the calf's upper
-  // limit is -0.92) and the URDF torque limits.
+  // Without the config: defaults, the derived stance (robot_parameters_test checks it by
+  // forward kinematics; here only that the calf is bent inside its limits [-2.7, -0.92]) and
+  // the URDF torque limits.
   EXPECT_DOUBLE_EQ(model.frictionCoefficient(), kDefaultFrictionCoefficient);
-  EXPECT_DOUBLE_EQ(model.nominalJointPositions()(2), -0.92);
+  EXPECT_LT(model.nominalJointPositions()(2), -0.92);
+  EXPECT_GT(model.nominalJointPositions()(2), -2.7);
+  EXPECT_EQ(model.parameters().legs[0].nominal_source, ParameterSource::kDerived);
   EXPECT_DOUBLE_EQ(model.torqueLimits()(2), 33.5);
   // Default leg-extension limits from the leg length 0.08 + 0.2 + 0.2 m.
   EXPECT_NEAR(model.legExtensionMax(), kDefaultExtensionMaxFraction * 0.48, 1e-12);

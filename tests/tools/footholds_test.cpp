@@ -549,6 +549,36 @@ TEST(Footholds, MalformedInputExits65WithOneLine) {
   expectOneLine(no_robot, 65, "no RobotModel frame before the RobotState at seq 0");
 }
 
+// A RobotModel frame's parameters are read (a record's, or hand-edited ones): a name that is
+// no parameter, a vector of the wrong size and inconsistent limits are malformed data, named.
+TEST(Footholds, RobotModelParametersAreReadAndChecked) {
+  const robot::RobotDescription d = robot::readRobotDescription(kUrdf, kRobotConfig);
+  const auto robot_frame = [&](const std::string& name, std::vector<double> values) {
+    io::FrameBuilder b;
+    auto& f = b.fbb();
+    std::vector<flatbuffers::Offset<fb::RobotParameter>> parameters = {fb::CreateRobotParameter(
+        f, f.CreateString(name), f.CreateString("m"), f.CreateVector(values),
+        fb::ParameterSource::Stream, f.CreateString("edited"))};
+    const auto p = f.CreateVector(parameters);
+    return b.finish(
+        fb::CreateRobotModel(f, f.CreateString("anymal_class"), f.CreateString(d.urdf_text),
+                             f.CreateString(d.config_text), 0, 0, 0, p),
+        {0.0, 0, "frames"});
+  };
+  const auto run = [&](const io::Frame& robot) {
+    return test::runProcess({FOOTHOLDS_BINARY, "--gait-dir", kGaitDir},
+                            stream({robot, state(0.0, 0)}), std::size_t{1} << 30);
+  };
+  expectOneLine(run(robot_frame("massive", {1.0})), 65,
+                "RobotModel parameter massive: not a robot parameter");
+  expectOneLine(run(robot_frame("LF.nominal_joints", {0.0, 0.7})), 65,
+                "RobotModel parameter LF.nominal_joints: expected 3 values, got 2");
+  expectOneLine(run(robot_frame("d_min", {0.9})), 65, "d_min: must be below d_max");
+  // A valid edit is accepted.
+  const ProcessResult ok = run(robot_frame("d_max", {0.6}));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
 TEST(Footholds, MapWithoutScoreIsUsedForHeightsWithOneWarning) {
   MapSpec spec;
   spec.score = false;

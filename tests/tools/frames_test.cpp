@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <random>
 #include <regex>
 
@@ -318,6 +319,45 @@ TEST(FramesMake, RobotModelFromUrdfAndConfig) {
   { std::ofstream(bad) << "<robot name=\"x\"><link name=\"a\"/>"; }
   r = frames({"make", "RobotModel", "--robot", bad});
   EXPECT_EQ(r.status, 65);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// The RobotModel frame carries every robot parameter with its source, and `frames robot` prints
+// the same table: the config's stance as config, the derived reach polygon as derived.
+TEST(FramesRobot, PrintsAndCarriesEveryParameterWithItsSource) {
+  const std::string robots = std::string(STRIDE_SOURCE_DIR) + "/examples/robots/";
+  ProcessResult r = frames({"make", "RobotModel", "--robot", robots + "anymal_class.urdf",
+                            "--robot-config", robots + "anymal_class.yaml"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto got = test::decode(r.out);
+  ASSERT_EQ(got.size(), 1u);
+  const auto* m = got[0].payload<fb::RobotModel>();
+  ASSERT_NE(m, nullptr);
+  ASSERT_NE(m->parameters(), nullptr);
+  std::map<std::string, const fb::RobotParameter*> by_name;
+  for (const fb::RobotParameter* p : *m->parameters()) by_name[p->name()->str()] = p;
+  ASSERT_TRUE(by_name.count("LF.nominal_joints"));
+  EXPECT_EQ(by_name["LF.nominal_joints"]->source(), fb::ParameterSource::Config);
+  EXPECT_EQ(by_name["LF.nominal_joints"]->values()->size(), 3u);
+  EXPECT_DOUBLE_EQ(by_name["LF.nominal_joints"]->values()->Get(1), 0.7);
+  ASSERT_TRUE(by_name.count("RH.reach_polygon"));
+  EXPECT_EQ(by_name["RH.reach_polygon"]->source(), fb::ParameterSource::Derived);
+  ASSERT_TRUE(by_name.count("d_max"));
+  EXPECT_DOUBLE_EQ(by_name["d_max"]->values()->Get(0), 0.58);
+  EXPECT_EQ(by_name["gait_period_scale"]->values()->Get(0), 1.0);
+
+  r = frames({"robot", robots + "small_quad.urdf"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("robot small_quad: 4 legs, 12 joints"), std::string::npos) << r.out;
+  static const std::regex stance("\\nLF\\.nominal_joints +rad +derived +[-0-9.e]+ [-0-9.e]+ ");
+  EXPECT_TRUE(std::regex_search(r.out, stance)) << r.out;
+  r = frames({"--json", "robot", robots + "small_quad.urdf"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("{\"name\":\"gait_period_scale\",\"unit\":\"1\",\"values\":[0.8"),
+            std::string::npos)
+      << r.out;
+  r = frames({"robot", robots + "does_not_exist.urdf"});
+  EXPECT_EQ(r.status, 66);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 

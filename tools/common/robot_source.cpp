@@ -4,6 +4,7 @@
 
 #include "stride/robot/robot_error.hpp"
 #include "stride/robot/robot_files.hpp"
+#include "stride/robot/robot_parameters.hpp"
 #include "stride/robot/urdf_loader.hpp"
 
 namespace stride::tool {
@@ -56,7 +57,22 @@ const robot::RobotModel* RobotSource::get(const Tick& tick) {
     const fb::RobotModel& m = *frame->payload<fb::RobotModel>();
     const std::string urdf = m.urdf() != nullptr ? m.urdf()->str() : std::string();
     const std::string config = m.config() != nullptr ? m.config()->str() : std::string();
-    model_ = loadRobot(urdf, config, "RobotModel frame at seq " + std::to_string(frame->seq()));
+    const std::string what = "RobotModel frame at seq " + std::to_string(frame->seq());
+    model_ = loadRobot(urdf, config, what);
+    if (m.parameters() != nullptr) {
+      std::vector<robot::ParameterEntry> entries;
+      for (const fb::RobotParameter* p : *m.parameters()) {
+        robot::ParameterEntry e;
+        e.name = p->name() != nullptr ? p->name()->str() : std::string();
+        if (p->values() != nullptr) e.values.assign(p->values()->begin(), p->values()->end());
+        entries.push_back(std::move(e));
+      }
+      try {
+        robot::applyParameterEntries(*model_, entries);
+      } catch (const robot::RobotModelError& e) {
+        throw ToolError(kExitDataError, what + ": " + e.what());
+      }
+    }
     changed_ = true;
   }
   return model_.get();
@@ -87,7 +103,15 @@ flatbuffers::Offset<fb::RobotModel> buildRobotModelPayload(flatbuffers::FlatBuff
   const auto leg_names = fbb.CreateVectorOfStrings(legs);
   const auto foot_names = fbb.CreateVectorOfStrings(feet);
   const auto joint_names = fbb.CreateVectorOfStrings(joints);
-  return fb::CreateRobotModel(fbb, name, urdf, config, leg_names, foot_names, joint_names);
+  std::vector<flatbuffers::Offset<fb::RobotParameter>> parameters;
+  for (const robot::ParameterEntry& e : robot::parameterEntries(model)) {
+    parameters.push_back(fb::CreateRobotParameter(
+        fbb, fbb.CreateString(e.name), fbb.CreateString(e.unit), fbb.CreateVector(e.values),
+        static_cast<fb::ParameterSource>(e.source), fbb.CreateString(e.rule)));
+  }
+  const auto parameter_vector = fbb.CreateVector(parameters);
+  return fb::CreateRobotModel(fbb, name, urdf, config, leg_names, foot_names, joint_names,
+                              parameter_vector);
 }
 
 }  // namespace stride::tool

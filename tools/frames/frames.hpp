@@ -10,6 +10,7 @@ void addStats(tool::Tool& t);
 void addCsv(tool::Tool& t);
 void addMake(tool::Tool& t);
 void addReport(tool::Tool& t);
+void addRobot(tool::Tool& t);
 
 // Parses "T[,T...]" payload type names; throws UsageError naming the unknown one.
 std::vector<fb::Payload> parseTypes(const std::vector<std::string>& names, const char* flag);

@@ -10,5 +10,6 @@ int main(int argc, char** argv) {
   stride::frames::addCsv(t);
   stride::frames::addMake(t);
   stride::frames::addReport(t);
+  stride::frames::addRobot(t);
   return t.run(argc, argv);
 }

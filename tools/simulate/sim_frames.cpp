@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "common/robot_source.hpp"
 #include "stride/report/scenario_info.hpp"
 #include "stride/robot/robot_model.hpp"
 
@@ -23,21 +24,8 @@ io::FrameHeader header(const sim::Simulation& sim, std::optional<double> compute
 }  // namespace
 
 io::Frame robotModelFrame(io::FrameBuilder& b, const sim::Simulation& sim) {
-  const robot::RobotModel& m = sim.model();
-  auto& f = b.fbb();
-  std::vector<std::string> legs, feet, joints;
-  for (int i = 0; i < m.numLegs(); ++i) {
-    legs.push_back(m.leg(i).name);
-    feet.push_back(m.leg(i).foot_link);
-  }
-  for (int j = 0; j < m.numJoints(); ++j) joints.push_back(m.jointName(j));
-  const auto name = f.CreateString(m.name());
-  const auto urdf = f.CreateString(sim.scenario().robot.urdf_text);
-  const auto config = f.CreateString(sim.scenario().robot.config_text);
-  const auto legs_v = f.CreateVectorOfStrings(legs);
-  const auto feet_v = f.CreateVectorOfStrings(feet);
-  const auto joints_v = f.CreateVectorOfStrings(joints);
-  const auto payload = fb::CreateRobotModel(f, name, urdf, config, legs_v, feet_v, joints_v);
+  const auto payload = tool::buildRobotModelPayload(
+      b.fbb(), sim.model(), sim.scenario().robot.urdf_text, sim.scenario().robot.config_text);
   return b.finish(payload, io::FrameHeader(0.0, 0, kSource));
 }
 
