@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <numbers>
 #include <span>
 
@@ -485,8 +486,10 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
   if (root.has("fall")) {
     const Node f = root["fall"];
     f.allowOnly({"min_height", "max_tilt"});
-    s.fall.min_height = numberOr(f, "min_height", s.fall.min_height);
-    s.fall.max_tilt = positiveOr(f, "max_tilt", s.fall.max_tilt);
+    constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
+    if (const double h = numberOr(f, "min_height", kNotGiven); !std::isnan(h))
+      s.fall.min_height = h;
+    if (f.has("max_tilt")) s.fall.max_tilt = positiveOr(f, "max_tilt", 1.0);
   }
   if (root.has("physics")) {
     const Node p = root["physics"];

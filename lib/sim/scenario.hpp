@@ -85,9 +85,11 @@ struct Goal {
   Region region;  // the base's x, y must be inside at the end of the run
 };
 
+// Absent values are the robot's (lib/robot's RobotParameters fall_min_height, fall_max_tilt),
+// filled in when the Simulation loads the robot.
 struct FallLimits {
-  double min_height = 0.15;  // m, base origin above the terrain under it
-  double max_tilt = 1.0;     // rad, angle between the base z axis and W's z axis
+  std::optional<double> min_height;  // m, base origin above the terrain under it
+  std::optional<double> max_tilt;    // rad, angle between the base z axis and W's z axis
 };
 
 struct PhysicsSettings {

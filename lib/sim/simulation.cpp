@@ -83,6 +83,8 @@ Simulation::Simulation(const Scenario& scenario)
                         ScenarioError::kDataError);
   }
   const robot::RobotModel& model = *m.model;
+  if (!scenario_.fall.min_height) scenario_.fall.min_height = model.parameters().fall_min_height;
+  if (!scenario_.fall.max_tilt) scenario_.fall.max_tilt = model.parameters().fall_max_tilt;
   const int nj = model.numJoints();
 
   // The terrain, sampled, shared by Bullet and the depth sensor.
@@ -412,13 +414,13 @@ void Simulation::checkFall() {
   const double height = state_.base_position.z() - ground;
   const double cos_tilt = state_.base_orientation.toRotationMatrix()(2, 2);
   const double tilt = std::acos(std::clamp(cos_tilt, -1.0, 1.0));
-  if (height < scenario_.fall.min_height || tilt > scenario_.fall.max_tilt) {
+  if (height < *scenario_.fall.min_height || tilt > *scenario_.fall.max_tilt) {
     outcome_ = Outcome::kFell;
     events_.push_back({EventLevel::kError, "fell",
                        "fell at t = " + fixed(time(), 3) + " s: base " + fixed(height) +
                            " m above the terrain (fall.min_height " +
-                           fixed(scenario_.fall.min_height) + "), tilt " + fixed(tilt) +
-                           " rad (fall.max_tilt " + fixed(scenario_.fall.max_tilt) + ")"});
+                           fixed(*scenario_.fall.min_height) + "), tilt " + fixed(tilt) +
+                           " rad (fall.max_tilt " + fixed(*scenario_.fall.max_tilt) + ")"});
   }
 }
 

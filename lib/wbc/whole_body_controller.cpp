@@ -9,6 +9,24 @@
 
 namespace stride::wbc {
 
+WbcConfig withGainsScaled(WbcConfig c, double frequency_scale, double joint_scale) {
+  const double s2 = frequency_scale * frequency_scale;
+  c.torso_linear_kp *= s2;
+  c.torso_angular_kp *= s2;
+  c.swing_kp *= s2;
+  c.torso_linear_kd *= frequency_scale;
+  c.torso_angular_kd *= frequency_scale;
+  c.swing_kd *= frequency_scale;
+  // Joint gains are torques per error: kp ~ m g h, kd ~ m g h times a time, 1 / frequency.
+  c.joint_kp *= joint_scale;
+  c.safe_kp *= joint_scale;
+  if (frequency_scale > 0.0) {
+    c.joint_kd *= joint_scale / frequency_scale;
+    c.safe_kd *= joint_scale / frequency_scale;
+  }
+  return c;
+}
+
 const char* toString(WbcStatus status) {
   switch (status) {
     case WbcStatus::kOk:

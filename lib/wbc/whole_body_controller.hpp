@@ -73,6 +73,12 @@ struct WbcConfig {
   HoSettings ho;
 };
 
+// The config with its gains scaled to a robot by dynamic similarity (lib/robot's
+// RobotParameters): task-space kp x frequency_scale^2 and kd x frequency_scale (they are
+// accelerations per error, 1/s^2 and 1/s), joint-space and safe-command kp x joint_scale and
+// kd x joint_scale / frequency_scale (torques per error, ~ m g h, and per rate).
+WbcConfig withGainsScaled(WbcConfig config, double frequency_scale, double joint_scale);
+
 // Everything step() reads; sized once by WbcInput(joints, feet), filled in place by the caller.
 // Feet in the model's leg order; W = world frame.
 struct WbcInput {

@@ -94,11 +94,13 @@ GaitLibrary loadGaits(const std::string& directory, const std::string& gait) {
   return library;
 }
 
-std::vector<gait::GaitPattern> gaitsForLegs(const GaitLibrary& library, int legs) {
+std::vector<gait::GaitPattern> gaitsForLegs(const GaitLibrary& library, int legs,
+                                            const robot::RobotParameters& robot) {
   std::vector<gait::GaitPattern> gaits;
   for (const gait::GaitPattern& g : library.gaits) {
     if (g.legCount() == legs) {
       gaits.push_back(g);
+      gaits.back().cycle_time = robot::scaledCycleTime(robot, g.cycle_time);
     } else if (g.name == library.initial) {
       throw tool::ToolError(tool::kExitDataError,
                             "gait " + g.name + " has " + std::to_string(g.legCount()) +

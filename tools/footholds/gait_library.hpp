@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "stride/gait/gait_pattern.hpp"
+#include "stride/robot/robot_parameters.hpp"
 
 namespace stride::footholds {
 
@@ -23,8 +24,10 @@ std::string defaultGaitDirectory();
 // read and UsageError for malformed gait files, an unknown gait name or duplicated names.
 GaitLibrary loadGaits(const std::string& directory, const std::string& gait);
 
-// The gaits with `legs` legs (others are left out); ToolError(65) when the initial gait has
+// The gaits with `legs` legs (others are left out), their cycle times scaled to the robot by
+// Froude similarity (lib/robot's scaledCycleTime); ToolError(65) when the initial gait has
 // another leg count than the robot of the stream.
-std::vector<gait::GaitPattern> gaitsForLegs(const GaitLibrary& library, int legs);
+std::vector<gait::GaitPattern> gaitsForLegs(const GaitLibrary& library, int legs,
+                                            const robot::RobotParameters& robot);
 
 }  // namespace stride::footholds

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   // `initial`: the gait a VelocityCommand read before the planner starts asked for (it starts
   // at once: no gait is running yet to finish a cycle of), else --gait.
   const auto build = [&](const robot::RobotModel& model, double start, const std::string& initial) {
-    foothold::PlannerConfig pc = config.planner;
+    foothold::PlannerConfig pc = footholds::plannerConfigFor(config, model);
     const bool known =
         std::any_of(gaits.gaits.begin(), gaits.gaits.end(), [&](const gait::GaitPattern& g) {
           return g.name == initial && g.legCount() == model.numLegs();
@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
         pc.footholds.default_offset[leg] = offset;
       }
     }
-    planner = std::make_unique<foothold::FootholdPlanner>(footholds::gaitsForLegs(gaits, legs), pc,
-                                                          start);
+    planner = std::make_unique<foothold::FootholdPlanner>(
+        footholds::gaitsForLegs(gaits, legs, model.parameters()), pc, start);
     input.resize(legs);
     requested = known ? initial : std::string();
     running.clear();

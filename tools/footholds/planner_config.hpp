@@ -14,16 +14,23 @@
 //
 // The gait (--gait) and terrain use (--no-terrain) are flags, not keys.
 #include <map>
+#include <optional>
 #include <string>
 
 #include "stride/common/types.hpp"
 #include "stride/foothold/foothold_planner.hpp"
+#include "stride/robot/robot_model.hpp"
 
 namespace stride::footholds {
 
 struct ToolConfig {
   foothold::PlannerConfig planner;
-  double reach_radius = 0.2;  // m, inner radius of the octagonal reach polygon
+  // m, inner radius of an octagonal reach polygon for every leg; absent: each leg's reach
+  // polygon of the robot (lib/robot's RobotParameters).
+  std::optional<double> reach_radius;
+  // m; absent: the robot's (scaled by its leg length).
+  std::optional<double> apex_height;
+  std::optional<double> max_apex_height;
   // Default footholds: the robot's nominal stance (true) or right under the hips (false).
   bool nominal_stance = true;
   // Per leg name, offset (P, m) of the default foothold from the projected hip; replaces the
@@ -38,5 +45,9 @@ void readConfig(const std::string& path, ToolConfig& config);
 // Checks every parameter by building the planner's parts once (UsageError naming the problem),
 // and sets planner.footholds.reach_polygon from reach_radius.
 void finishConfig(ToolConfig& config);
+
+// The planner's configuration for `model`: the robot's parameters (reach polygons, swing apex,
+// gait cycle times scaled by Froude similarity) wherever the config file gives none.
+foothold::PlannerConfig plannerConfigFor(const ToolConfig& config, const robot::RobotModel& model);
 
 }  // namespace stride::footholds

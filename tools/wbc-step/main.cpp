@@ -75,12 +75,24 @@ int main(int argc, char** argv) {
          "control time per tick (wall and CPU, median, 99th percentile and max) on stderr");
   tool::RobotSource robot(t);
 
-  wbc::WbcConfig config;
-  bool mu_given = false;
-  t.onStart([&] {
-    if (!flags.config.empty()) wbcstep::readConfig(flags.config, config, mu_given);
-    config.normal_source =
+  // The controller's parameters for a robot: the defaults with their gains scaled to the robot
+  // (lib/robot's task_frequency_scale, joint_gain_scale), then the --config file's values as
+  // they are, then the robot's friction coefficient unless the file gives one.
+  const auto configFor = [&](const robot::RobotModel* model) {
+    wbc::WbcConfig c;
+    if (model != nullptr) {
+      c = wbc::withGainsScaled(c, model->parameters().task_frequency_scale,
+                               model->parameters().joint_gain_scale);
+    }
+    bool mu_given = false;
+    if (!flags.config.empty()) wbcstep::readConfig(flags.config, c, mu_given);
+    c.normal_source =
         flags.friction_normal == "plane" ? wbc::NormalSource::kPlane : wbc::NormalSource::kMeasured;
+    if (!mu_given && model != nullptr) c.friction.mu = model->frictionCoefficient();
+    return c;
+  };
+  t.onStart([&] {
+    configFor(nullptr);  // a bad --config fails before any I/O
     robot.loadFromFlags();
   });
 
@@ -117,8 +129,7 @@ int main(int argc, char** argv) {
   t.onTick([&](const tool::Tick& tick, tool::Emitter& out) {
     const robot::RobotModel& model = robot.require(tick);
     if (robot.changed() || !stream) {
-      wbc::WbcConfig c = config;
-      if (!mu_given) c.friction.mu = model.frictionCoefficient();
+      const wbc::WbcConfig c = configFor(&model);
       stream = std::make_unique<wbcstep::StreamInput>(model);
       controller = std::make_unique<wbc::WholeBodyController>(model.numJoints(), model.numLegs(),
                                                               model.torqueLimits(), c);
