@@ -515,8 +515,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& name,
   if (root.has("hold")) {
     const Node h = root["hold"];
     h.allowOnly({"kp", "kd"});
-    s.hold.kp = nonNegativeOr(h, "kp", s.hold.kp);
-    s.hold.kd = nonNegativeOr(h, "kd", s.hold.kd);
+    if (h.has("kp")) s.hold.kp = nonNegativeOr(h, "kp", kDefaultHoldKp);
+    if (h.has("kd")) s.hold.kd = nonNegativeOr(h, "kd", kDefaultHoldKd);
   }
   return s;
 }

@@ -102,9 +102,15 @@ struct PhysicsSettings {
   std::optional<double> joint_friction;  // N m, Coulomb, every joint (else URDF <dynamics>)
 };
 
+// The --hold PD. Absent values are these defaults scaled to the robot (lib/robot's
+// joint_gain_scale j and task_frequency_scale s: kp x j, kd x j / s), filled in when the
+// Simulation loads the robot: the ANYmal-class robot's 300 and 8 made an 8 kg robot's light
+// shanks oscillate (kd dt / I > 2 at 1200 Hz).
+inline constexpr double kDefaultHoldKp = 300.0;  // N m/rad, ANYmal-class robot
+inline constexpr double kDefaultHoldKd = 8.0;    // N m s/rad
 struct HoldGains {
-  double kp = 300.0;  // N m/rad
-  double kd = 8.0;    // N m s/rad
+  std::optional<double> kp;  // N m/rad
+  std::optional<double> kd;  // N m s/rad
 };
 
 struct Scenario {

@@ -85,6 +85,13 @@ Simulation::Simulation(const Scenario& scenario)
   const robot::RobotModel& model = *m.model;
   if (!scenario_.fall.min_height) scenario_.fall.min_height = model.parameters().fall_min_height;
   if (!scenario_.fall.max_tilt) scenario_.fall.max_tilt = model.parameters().fall_max_tilt;
+  {
+    const robot::RobotParameters& p = model.parameters();
+    if (!scenario_.hold.kp) scenario_.hold.kp = kDefaultHoldKp * p.joint_gain_scale;
+    if (!scenario_.hold.kd) {
+      scenario_.hold.kd = kDefaultHoldKd * p.joint_gain_scale / p.task_frequency_scale;
+    }
+  }
   const int nj = model.numJoints();
 
   // The terrain, sampled, shared by Bullet and the depth sensor.
@@ -197,8 +204,8 @@ Simulation::Simulation(const Scenario& scenario)
   hold_ = JointTargets::zero(nj);
   hold_.torque = robot::computeStanceTorques(model, kin, dyn, stance, legs);
   hold_.position = q_j;
-  hold_.kp.setConstant(s.hold.kp);
-  hold_.kd.setConstant(s.hold.kd);
+  hold_.kp.setConstant(*s.hold.kp);
+  hold_.kd.setConstant(*s.hold.kd);
   command_ = JointTargets::zero(nj);
 
   // The depth sensor on its link.
