@@ -422,13 +422,17 @@ void applyParameterEntries(RobotModel& model, const std::vector<ParameterEntry>&
         take(e, e.values.size(), flat.data(), nullptr, -10.0, 10.0);
         std::vector<Position> polygon;
         for (std::size_t k = 0; k < flat.size(); k += 2) polygon.emplace_back(flat[k], flat[k + 1]);
-        // Convex and counter-clockwise, as the foothold QP needs it.
+        // Convex and counter-clockwise, as the foothold QP needs it: every vertex on the inner
+        // side of every edge (collinear vertices allowed), no repeated vertex.
         const std::size_t m = polygon.size();
         for (std::size_t k = 0; k < m; ++k) {
-          const Position a = polygon[k], b = polygon[(k + 1) % m], c = polygon[(k + 2) % m];
-          const Position ab = b - a, bc = c - b;
-          if (!(ab.x() * bc.y() - ab.y() * bc.x() > 0.0)) {
-            fail(n, "must be a convex polygon with its vertices counter-clockwise");
+          const Position e = polygon[(k + 1) % m] - polygon[k];
+          if (!(e.norm() > 0.0)) fail(n, "repeats a vertex");
+          const Position outward = Position(e.y(), -e.x()) / e.norm();
+          for (std::size_t j = 0; j < m; ++j) {
+            if (outward.dot(polygon[j] - polygon[k]) > 1e-12) {
+              fail(n, "must be a convex polygon with its vertices counter-clockwise");
+            }
           }
         }
         lp.reach_polygon = polygon;

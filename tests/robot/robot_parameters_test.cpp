@@ -256,12 +256,14 @@ TEST(RobotParameters, EntriesCarryEveryValueWithItsSource) {
 // A RobotModel frame's values replace the resolved ones where they differ, and say so; the
 // model's own accessors follow; values that are not parameters or out of range are errors.
 TEST(RobotParameters, FrameEntriesOverrideTheResolvedValues) {
-  RobotModel model = withConfig("anymal_class");
-  const std::vector<ParameterEntry> resolved = parameterEntries(model);
-  applyParameterEntries(model, resolved);  // the writer's own values change nothing
-  for (const ParameterEntry& e : parameterEntries(model)) {
-    EXPECT_NE(e.source, ParameterSource::kStream) << e.name;
+  for (const char* name : {"anymal_class", "small_quad"}) {
+    RobotModel own = urdfOnly(name);  // derived polygons may have collinear vertices
+    applyParameterEntries(own, parameterEntries(own));  // the writer's values change nothing
+    for (const ParameterEntry& e : parameterEntries(own)) {
+      EXPECT_NE(e.source, ParameterSource::kStream) << name << " " << e.name;
+    }
   }
+  RobotModel model = withConfig("anymal_class");
   applyParameterEntries(model, {{"d_max", "m", {0.55}, ParameterSource::kStream, ""},
                                 {"LF.nominal_joints", "rad", {0.1, 0.6, -1.0}, {}, ""},
                                 {"gait_period_scale", "1", {0.9}, {}, ""}});
