@@ -84,6 +84,15 @@ Simulation::Simulation(const Scenario& scenario)
                         ScenarioError::kDataError);
   }
   const robot::RobotModel& model = *m.model;
+  if (!scenario_.fall.min_height) scenario_.fall.min_height = model.parameters().fall_min_height;
+  if (!scenario_.fall.max_tilt) scenario_.fall.max_tilt = model.parameters().fall_max_tilt;
+  {
+    const robot::RobotParameters& p = model.parameters();
+    if (!scenario_.hold.kp) scenario_.hold.kp = kDefaultHoldKp * p.joint_gain_scale;
+    if (!scenario_.hold.kd) {
+      scenario_.hold.kd = kDefaultHoldKd * p.joint_gain_scale / p.task_frequency_scale;
+    }
+  }
   const int nj = model.numJoints();
 
   // The terrain, sampled, shared by Bullet and the depth sensor.
@@ -196,8 +205,8 @@ Simulation::Simulation(const Scenario& scenario)
   hold_ = JointTargets::zero(nj);
   hold_.torque = robot::computeStanceTorques(model, kin, dyn, stance, legs);
   hold_.position = q_j;
-  hold_.kp.setConstant(s.hold.kp);
-  hold_.kd.setConstant(s.hold.kd);
+  hold_.kp.setConstant(*s.hold.kp);
+  hold_.kd.setConstant(*s.hold.kd);
   command_ = JointTargets::zero(nj);
 
   // The depth sensor on its link.
@@ -426,13 +435,13 @@ void Simulation::checkFall() {
   const double height = state_.base_position.z() - ground;
   const double cos_tilt = state_.base_orientation.toRotationMatrix()(2, 2);
   const double tilt = std::acos(std::clamp(cos_tilt, -1.0, 1.0));
-  if (height < scenario_.fall.min_height || tilt > scenario_.fall.max_tilt) {
+  if (height < *scenario_.fall.min_height || tilt > *scenario_.fall.max_tilt) {
     outcome_ = Outcome::kFell;
     events_.push_back({EventLevel::kError, "fell",
                        "fell at t = " + fixed(time(), 3) + " s: base " + fixed(height) +
                            " m above the terrain (fall.min_height " +
-                           fixed(scenario_.fall.min_height) + "), tilt " + fixed(tilt) +
-                           " rad (fall.max_tilt " + fixed(scenario_.fall.max_tilt) + ")"});
+                           fixed(*scenario_.fall.min_height) + "), tilt " + fixed(tilt) +
+                           " rad (fall.max_tilt " + fixed(*scenario_.fall.max_tilt) + ")"});
   }
 }
 

@@ -12,6 +12,7 @@ void addMake(tool::Tool& t);
 void addReport(tool::Tool& t);
 void addMcap(tool::Tool& t);
 void addView(tool::Tool& t);
+void addRobot(tool::Tool& t);
 
 // Parses "T[,T...]" payload type names; throws UsageError naming the unknown one.
 std::vector<fb::Payload> parseTypes(const std::vector<std::string>& names, const char* flag);

@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
   stride::frames::addReport(t);
   stride::frames::addMcap(t);
   stride::frames::addView(t);
+  stride::frames::addRobot(t);
   return t.run(argc, argv);
 }
