@@ -374,7 +374,10 @@ void FoxgloveExport::robotState(const fb::RobotState& s, std::uint64_t t) {
     by_frame[shape.frame].push_back(&shape);
   std::string update = "{\"deletions\":[],\"entities\":[";
   bool first = true;
-  for (const auto& [frame, shapes] : by_frame) {
+  for (const auto& frame_shapes : by_frame) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const int frame = frame_shapes.first;
+    const std::vector<const robot::CollisionShape*>& shapes = frame_shapes.second;
     const std::string& name = m.frame(frame).name;
     std::string one = sceneUpdate(
         t, "collision/" + name, name, true,

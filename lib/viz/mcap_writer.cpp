@@ -190,7 +190,10 @@ void McapWriter::flushChunk() {
   });
   index.length = out.size();
   const std::size_t indexes_at = out.size();
-  for (const auto& [channel, entries] : chunk_index_) {
+  for (const auto& channel_entries : chunk_index_) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const auto& channel = channel_entries.first;
+    const auto& entries = channel_entries.second;
     index.index_offsets[channel] = position_ + out.size();
     record(out, kMessageIndex, [&](Bytes& b) {
       b.le(channel);
