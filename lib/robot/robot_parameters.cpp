@@ -77,6 +77,11 @@ namespace detail {
 bool deriveNominalLeg(const RobotModel& model, int l, VectorX& q_leg) {
   const Leg& leg = model.leg(l);
   const int n = static_cast<int>(leg.joints.size());
+  // The rule needs a pitch joint and a knee: the leg's last two joints, revolute.
+  if (n < 2 || model.body(kneeBody(leg)).joint_type != JointType::kRevolute ||
+      model.body(pitchBody(leg)).joint_type != JointType::kRevolute) {
+    return false;
+  }
   KinematicsWorkspace kin(model);
   VectorX q_j = VectorX::Zero(model.numJoints());
   for (int j = 0; j < model.numJoints(); ++j) {
