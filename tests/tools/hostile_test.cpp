@@ -519,7 +519,12 @@ TEST(HostileBounds, MapResolutionIsBoundedWhereItEnters) {
       64, "--resolution must be between 0.001 and 1 m (got 1e-09)");
   expectRefused(runTool({MAP_FUSE_BINARY, "--resolution", "2"}, "", Stdout::Capture), 64,
                 "--resolution must be between 0.001 and 1 m (got 2)");
-  const std::string fine = replaced(oneOfEach(), "\"resolution\":0.02", "\"resolution\":1e-9");
+  // The ElevationMap's resolution (the stream's Terrain frame has one too).
+  std::string fine = oneOfEach();
+  const std::size_t map_at = fine.find("\"payload_type\":\"ElevationMap\"");
+  ASSERT_NE(map_at, std::string::npos);
+  fine = fine.substr(0, map_at) +
+         replaced(fine.substr(map_at), "\"resolution\":0.02", "\"resolution\":1e-9");
   expectRefused(runTool({MAP_SCORE_BINARY}, fine, Stdout::Capture), 65,
                 "payload.resolution must be between 0.001 and 1 m (got 1e-09)");
   expectRefused(runTool({FOOTHOLDS_BINARY}, fine, Stdout::Capture), 65,

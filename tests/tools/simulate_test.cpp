@@ -15,6 +15,8 @@
 
 #include "run_process.hpp"
 #include "stride/io/reader.hpp"
+#include "stride/robot/robot_files.hpp"
+#include "stride/robot/urdf_loader.hpp"
 
 namespace stride {
 namespace {
@@ -86,8 +88,18 @@ TEST_F(Simulate, HoldCompletesAndSameSeedGivesSameBytes) {
   const fb::Event* info = frames[1].payload<fb::Event>();
   ASSERT_NE(info, nullptr);
   EXPECT_EQ(info->code()->str(), "scenario");
-  EXPECT_EQ(info->text()->str(),
-            "name=scenario seed=4 duration=0.3 fall_min_height=0.15 fall_max_tilt=1");
+  // The fall limits the scenario does not give are the robot's (lib/robot: 0.3 of its nominal
+  // base height, 1 rad), written out so the record says what was used.
+  const std::string text = info->text()->str();
+  const std::string head = "name=scenario seed=4 duration=0.3 fall_min_height=";
+  ASSERT_EQ(text.rfind(head, 0), 0u) << text;
+  const robot::RobotDescription d = robot::readRobotDescription(
+      std::string(kRobots) + "anymal_class.urdf", std::string(kRobots) + "anymal_class.yaml");
+  const robot::RobotModel model = robot::loadRobotModel(d.urdf_text, d.config_text);
+  EXPECT_EQ(std::stod(text.substr(head.size())), model.parameters().fall_min_height);
+  EXPECT_NEAR(model.parameters().fall_min_height,
+              robot::kFallHeightFraction * model.parameters().nominal_base_height, 1e-15);
+  EXPECT_NE(text.find(" fall_max_tilt=1"), std::string::npos) << text;
   // Then the Terrain it simulates: the scenario's default terrain (8 m x 4 m around (2, 0) at
   // 2 cm, flat at 0) node by node.
   ASSERT_GE(frames.size(), 3u);
