@@ -123,11 +123,20 @@ bool deriveNominalLeg(const RobotModel& model, int l, VectorX& q_leg) {
 double reachRadius(const RobotModel& model, int l, const Position3& b_p_foot, const VectorX& q_leg,
                    const Position& u, double d_min, double d_max) {
   const Leg& leg = model.leg(l);
+  LegIkWorkspace ws(model);
+  LegIkOptions options;
+  options.tolerance = kIkTolerance;
+  options.max_iterations = 200;
+  // Each solve starts from the last reached point's joints (a continuation along the ray):
+  // a few iterations each instead of a solve from the stance, and it stays on the branch.
+  VectorX q_reached = q_leg;
   const auto feasible = [&](double r) {
     const Position3 p(b_p_foot.x() + r * u.x(), b_p_foot.y() + r * u.y(), b_p_foot.z());
     const double d = (p - leg.b_p_hip).norm();
     if (d < d_min || d > d_max) return false;
-    return legReaches(model, l, p, q_leg);
+    const LegIkResult& result = computeLegInverseKinematics(model, ws, l, p, q_reached, options);
+    if (result.converged) q_reached = result.q_leg;
+    return result.converged;
   };
   if (!feasible(0.0)) return 0.0;
   double lo = 0.0, hi = d_max;
@@ -141,7 +150,7 @@ double reachRadius(const RobotModel& model, int l, const Position3& b_p_foot, co
     }
     lo = r;
   }
-  for (int it = 0; it < 20; ++it) {
+  for (int it = 0; it < 14; ++it) {  // to 0.02 d_max / 2^14, a few micrometres
     const double mid = 0.5 * (lo + hi);
     (feasible(mid) ? lo : hi) = mid;
   }
