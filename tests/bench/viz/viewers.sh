@@ -8,7 +8,7 @@ set -eu
 build=$(cd "$1" && pwd)
 record=$2
 here=$(cd "$(dirname "$0")" && pwd)
-src=$(cd "$here/../.." && pwd)
+src=$(cd "$here/../../.." && pwd)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 frames="$build/tools/frames"
