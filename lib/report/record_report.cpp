@@ -10,6 +10,7 @@
 #include "stride/motion/torso_control.hpp"
 #include "stride/motion/zmp_constraint.hpp"
 #include "stride/report/support_margin.hpp"
+#include "stride/robot/composite_inertia.hpp"
 #include "stride/robot/configuration.hpp"
 #include "stride/robot/kinematics.hpp"
 #include "stride/robot/urdf_loader.hpp"
@@ -134,18 +135,9 @@ Vector3 angularMomentumRateOf(const Matrix3& w_R_b, const Matrix3& I_b, const Ve
 void compositeInertia(const robot::RobotModel& model, double& mass, Matrix3& I_b) {
   robot::KinematicsWorkspace kin(model);
   robot::computeForwardKinematics(model, kin, robot::nominalConfiguration(model));
-  const Vector3 com = robot::getCenterOfMassWorld(model, kin);
-  Matrix3 I = Matrix3::Zero();
-  mass = 0.0;
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const robot::Body& b = model.body(i);
-    const Matrix3& R = kin.w_R_b[i];
-    const Vector3 r = kin.w_p_b[i] + R * b.com - com;
-    I += R * b.I_com * R.transpose() +
-         b.mass * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose());
-    mass += b.mass;
-  }
-  I_b = kin.w_R_b[0].transpose() * I * kin.w_R_b[0];
+  const robot::CompositeInertia c = robot::computeCompositeInertia(model, kin);
+  mass = c.mass;
+  I_b = c.I_b;
 }
 
 Vector3 vec(const fb::Vec3* v) {

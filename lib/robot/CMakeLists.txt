@@ -1,5 +1,6 @@
 # lib/robot: URDF robot model, kinematics and floating-base dynamics (README.md).
 target_sources(stride PRIVATE
+  composite_inertia.cpp
   configuration.cpp
   crba.cpp
   detail/urdf_document.cpp

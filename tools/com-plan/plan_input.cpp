@@ -8,6 +8,7 @@
 #include "stride/gait/gait_scheduler.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/storage_reuse.hpp"
+#include "stride/robot/composite_inertia.hpp"
 #include "stride/robot/configuration.hpp"
 
 namespace stride::complan {
@@ -49,22 +50,10 @@ RobotGeometry robotGeometry(const robot::RobotModel& model) {
   robot::KinematicsWorkspace kin(model);
   const VectorX q = robot::nominalConfiguration(model);  // level base, feet on z = 0
   robot::computeForwardKinematics(model, kin, q);
-  const Vector3 p_w_com = robot::getCenterOfMassWorld(model, kin);
-  // Composite inertia about the CoM: sum of R I R^T + m (|r|^2 1 - r r^T). The base is level and
-  // unrotated, so W and B axes coincide.
-  Matrix3 I = Matrix3::Zero();
-  double mass = 0.0;
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const robot::Body& b = model.body(i);
-    const Matrix3& R = kin.w_R_b[i];
-    const Vector3 r = kin.w_p_b[i] + R * b.com - p_w_com;
-    I += R * b.I_com * R.transpose() +
-         b.mass * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose());
-    mass += b.mass;
-  }
-  const Matrix3 w_R_b = kin.w_R_b[0];
-  g.model.mass = mass;
-  g.model.inertia = w_R_b.transpose() * I * w_R_b;
+  const robot::CompositeInertia composite = robot::computeCompositeInertia(model, kin);
+  const Vector3& p_w_com = composite.p_w_com;
+  g.model.mass = composite.mass;
+  g.model.inertia = composite.I_b;  // the base is level and unrotated: W and B axes coincide
   g.model.d_min = model.legExtensionMin();
   g.model.d_max = model.legExtensionMax();
   double foot_z = 0.0;
