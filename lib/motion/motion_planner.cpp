@@ -129,9 +129,10 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
                                                : solveSlsqp(problem_, x_, config_);
 
   // An iteration or time limit leaves the last iterate, usable when at least one iteration ran
-  // and it is feasible; anything else keeps the previous plan.
+  // and it is feasible; a relaxed solve is the least violation the constraints allow, better
+  // than a previous plan made for another state; anything else keeps the previous plan.
   const bool usable =
-      r.solve.status == SolveStatus::kOptimal ||
+      r.solve.status == SolveStatus::kOptimal || r.solve.status == SolveStatus::kRelaxed ||
       ((r.solve.status == SolveStatus::kMaxIterations ||
         r.solve.status == SolveStatus::kTimeLimit) &&
        r.solve.iterations > 0 && r.solve.max_violation <= 1e3 * config_.feasibility_tolerance);

@@ -452,6 +452,14 @@ void MotionProblem::addPenaltyGradient(const VectorX& c, const MatrixX& J,
   }
 }
 
+void MotionProblem::relaxRow(int i, double weight) {
+  InequalityRow& r = rows_[i];
+  if (r.penalty > 0.0) return;
+  r.penalty = weight;
+  r.relaxed = true;
+  ++n_soft_;
+}
+
 double MotionProblem::cost(const VectorX& x) {
   evaluateInequalities(x, c_scratch_, nullptr);
   return quadraticCost(x) + penalty(c_scratch_);
@@ -549,7 +557,7 @@ double MotionProblem::maxViolation(const VectorX& x) {
   evaluateInequalities(x, c_scratch_, nullptr);
   double v = 0.0;
   for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
-    if (rows_[i].penalty == 0.0) v = std::max(v, -c_scratch_(i));
+    if (rows_[i].penalty == 0.0 || rows_[i].relaxed) v = std::max(v, -c_scratch_(i));
   }
   if (A_eq_.rows() > 0) v = std::max(v, (A_eq_ * x.head(n_spline_) - b_eq_).cwiseAbs().maxCoeff());
   return v;

@@ -55,6 +55,7 @@ struct InequalityRow {
   bool two_sided = false;  // softened pair +h >= 0, -h >= 0 (a line's sides): penalty * h^2
   int item = 0;            // half-plane index (ZMP) or stance-foot index (kinematic)
   int phase = -1;
+  bool relaxed = false;  // a hard row the SQP's elastic mode softened for this solve
 };
 
 class MotionProblem {
@@ -95,6 +96,9 @@ class MotionProblem {
   }
   // The whole objective: quadratic cost plus penalty (evaluates the rows).
   double cost(const VectorX& x);
+  // Elastic mode: hard row i becomes a softened one, weight * max(0, -h)^2, until the next
+  // build(); penalty() and hardness tests see it as soft, rows()[i].relaxed says it was hard.
+  void relaxRow(int i, double weight);
 
   const MatrixX& equalityMatrix() const { return A_eq_; }
   const VectorX& equalityVector() const { return b_eq_; }

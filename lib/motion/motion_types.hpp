@@ -69,6 +69,7 @@ enum class SolveStatus : std::uint8_t {
   kTimeLimit,
   kInfeasible,
   kFailed,
+  kRelaxed,  // elastic mode: the best the hard rows allow, max_violation says by how much
 };
 
 // Mirrors formats/frame.fbs SolveInfo field by field.
@@ -149,6 +150,11 @@ struct MotionConfig {
   double time_limit = 0.0;              // s, 0 = none
   double tolerance = 1e-5;              // step and KKT tolerance of the SQP
   double feasibility_tolerance = 1e-6;  // max constraint violation accepted as feasible
+  // Elastic mode: when a QP subproblem is infeasible, the hard rows it cannot meet become
+  // softened rows with this weight (units of the rows: m for the ZMP and the final box, m^2
+  // for the kinematics) for the rest of the solve, and the plan minimizes their violation
+  // (status Relaxed) instead of being dropped for the previous one. 0: no elastic mode.
+  double elastic_weight = 1e5;
   // SLSQP's variables: knot states (false, the SQP's elimination; fast enough for tests) or the
   // coefficients of Eq. 4.5 with explicit junction equalities (true, the thesis' form).
   bool slsqp_coefficient_space = false;

@@ -42,6 +42,39 @@ double hardViolation(const MotionProblem& p, const VectorX& c, bool max_norm) {
   return v;
 }
 
+// Max violation of the rows that were hard when the problem was built (relaxed ones included).
+double builtHardViolation(const MotionProblem& p, const VectorX& c) {
+  double v = 0.0;
+  for (int i = 0; i < static_cast<int>(c.size()); ++i) {
+    const InequalityRow& r = p.rows()[i];
+    if ((r.penalty == 0.0 || r.relaxed) && c(i) < 0.0) v = std::max(v, -c(i));
+  }
+  return v;
+}
+
+// Elastic mode, one escalation: first the hard rows violated at the current point (a foot out
+// of reach, a ZMP outside its polygon: what makes the linearization infeasible), then every
+// hard row. Returns false when nothing is left to relax.
+bool relaxForInfeasibleQp(MotionProblem& p, const VectorX& c, double weight) {
+  if (!(weight > 0.0)) return false;
+  bool relaxed = false;
+  const int m = static_cast<int>(c.size());
+  for (int i = 0; i < m; ++i) {
+    if (p.rows()[i].penalty == 0.0 && c(i) < 0.0) {
+      p.relaxRow(i, weight);
+      relaxed = true;
+    }
+  }
+  if (relaxed) return true;
+  for (int i = 0; i < m; ++i) {
+    if (p.rows()[i].penalty == 0.0) {
+      p.relaxRow(i, weight);
+      relaxed = true;
+    }
+  }
+  return relaxed;
+}
+
 }  // namespace
 
 SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfig& config) {
@@ -54,11 +87,15 @@ SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfi
   const int n = problem.variables();
   const int m = problem.inequalities();
   const std::vector<InequalityRow>& rows = problem.rows();
-  w.hard.clear();
-  w.soft.clear();
-  for (int i = 0; i < m; ++i) (rows[i].penalty > 0.0 ? w.soft : w.hard).push_back(i);
-  const int m_hard = static_cast<int>(w.hard.size());
+  const auto splitRows = [&] {
+    w.hard.clear();
+    w.soft.clear();
+    for (int i = 0; i < m; ++i) (rows[i].penalty > 0.0 ? w.soft : w.hard).push_back(i);
+  };
+  splitRows();
+  int m_hard = static_cast<int>(w.hard.size());
   w.reserve(n, m_hard);
+  bool relaxed = false;
   w.A_eq.resize(0, n);
   w.b_eq.resize(0);
   const double rho = 1e-12 * std::max(1.0, problem.hessian().diagonal().maxCoeff());
@@ -98,6 +135,15 @@ SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfi
     const qp::QpStatus qs = w.qp->solve(*w.factor, w.gk, w.A_eq, w.b_eq, w.D, w.f);
     info.qp_iterations += static_cast<std::uint32_t>(w.qp->iterations());
     ++info.iterations;
+    if (qs == qp::QpStatus::kInfeasible &&
+        relaxForInfeasibleQp(problem, w.c, config.elastic_weight)) {
+      // The model changed (softened rows, a larger penalty): the merit's penalty restarts.
+      relaxed = true;
+      splitRows();
+      m_hard = static_cast<int>(w.hard.size());
+      mu = 0.0;
+      continue;
+    }
     if (qs != qp::QpStatus::kOptimal) {
       info.status = qs == qp::QpStatus::kInfeasible      ? SolveStatus::kInfeasible
                     : qs == qp::QpStatus::kMaxIterations ? SolveStatus::kMaxIterations
@@ -151,8 +197,14 @@ SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfi
     }
   }
   info.cost = problem.quadraticCost(x) + problem.penalty(w.c);
-  info.max_violation = hardViolation(problem, w.c, true);
-  if (info.status == SolveStatus::kOptimal && info.max_violation > config.feasibility_tolerance) {
+  info.max_violation = builtHardViolation(problem, w.c);
+  if (relaxed && info.max_violation > config.feasibility_tolerance &&
+      (info.status == SolveStatus::kOptimal || info.status == SolveStatus::kMaxIterations ||
+       info.status == SolveStatus::kTimeLimit)) {
+    // The elastic solve's own optimum (or its last iterate): the least violation it found.
+    info.status = SolveStatus::kRelaxed;
+  } else if (info.status == SolveStatus::kOptimal &&
+             info.max_violation > config.feasibility_tolerance) {
     info.status = SolveStatus::kInfeasible;
   }
   info.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -269,8 +269,9 @@ TEST(MotionPlanner, WarmStartCutsIterations) {
 }
 
 TEST(MotionPlanner, FailureKeepsThePreviousPlan) {
-  // An infeasible tick (d_max < d_min) and a tick out of time both report their status and
-  // return the previous plan unchanged (design.md: a failing solver is not an error).
+  // Without the elastic mode, an infeasible tick (d_max < d_min) and a tick out of time both
+  // report their status and return the previous plan unchanged (a failing solver is not an
+  // error).
   const test::GaitSpec gait = test::trot();
   const test::Scenario s = test::makeScenario(gait);
   MotionConfig config = test::configFor(gait);
@@ -282,6 +283,7 @@ TEST(MotionPlanner, FailureKeepsThePreviousPlan) {
   broken.d_min = 0.6;
   broken.d_max = 0.3;
   config.kinematic_soft_samples = 0;
+  config.elastic_weight = 0.0;
   MotionPlanner infeasible(broken, config);
   infeasible.setState(planner.state());
   const MotionResult a = infeasible.plan(next.input);
@@ -312,6 +314,49 @@ TEST(MotionPlanner, FailureKeepsThePreviousPlan) {
       EXPECT_LT((x.velocity - y.velocity).cwiseAbs().maxCoeff(), 1e-8) << t;
       EXPECT_LT((x.acceleration - y.acceleration).cwiseAbs().maxCoeff(), 1e-7) << t;
     }
+  }
+}
+
+TEST(MotionPlanner, ElasticModeRelaxesAnInfeasibleTickAndNothingElse) {
+  // The default elastic mode: the same infeasible tick gives a new plan, status Relaxed, that
+  // says how far it violates the rows it could not meet; a feasible tick is solved exactly as
+  // without the elastic mode.
+  const test::GaitSpec gait = test::trot();
+  const test::Scenario s = test::makeScenario(gait);
+  MotionConfig config = test::configFor(gait);
+  config.kinematic_soft_samples = 0;
+  ASSERT_GT(config.elastic_weight, 0.0);
+  MotionPlanner planner(s.robot.model, config);
+  planner.plan(s.input);
+  const test::Scenario next = test::makeScenario(gait, test::flat(), 0.02);
+
+  MotionModel broken = s.robot.model;
+  broken.d_min = 0.6;
+  broken.d_max = 0.3;
+  MotionPlanner infeasible(broken, config);
+  infeasible.setState(planner.state());
+  const MotionResult a = infeasible.plan(next.input);
+  EXPECT_EQ(a.solve.status, SolveStatus::kRelaxed) << static_cast<int>(a.solve.status);
+  EXPECT_FALSE(a.kept_previous);
+  EXPECT_GT(a.solve.max_violation, 1e-3);  // no plan meets d_min > d_max
+  ASSERT_FALSE(a.trajectory.empty());
+  EXPECT_EQ(a.trajectory.startTime(), next.input.time);
+  for (const QuinticSegment& seg : a.trajectory.segments()) {
+    EXPECT_TRUE(seg.coefficients.allFinite());
+  }
+
+  MotionConfig plain = config;
+  plain.elastic_weight = 0.0;
+  MotionPlanner with(s.robot.model, config), without(s.robot.model, plain);
+  with.setState(planner.state());
+  without.setState(planner.state());
+  const MotionResult b = with.plan(next.input);
+  const MotionResult c = without.plan(next.input);
+  EXPECT_EQ(b.solve.status, SolveStatus::kOptimal);
+  EXPECT_EQ(b.solve.iterations, c.solve.iterations);
+  ASSERT_EQ(b.trajectory.segments().size(), c.trajectory.segments().size());
+  for (std::size_t k = 0; k < b.trajectory.segments().size(); ++k) {
+    EXPECT_EQ(b.trajectory.segments()[k].coefficients, c.trajectory.segments()[k].coefficients);
   }
 }
 

@@ -54,6 +54,8 @@ const char* statusName(motion::SolveStatus s) {
       return "infeasible";
     case motion::SolveStatus::kFailed:
       return "failed";
+    case motion::SolveStatus::kRelaxed:
+      return "relaxed";
   }
   return "unknown";
 }

@@ -101,6 +101,7 @@ void readConfig(const std::string& path, PlanSettings& settings) {
   nonNegative(solver, "time_limit", c.time_limit);
   positive(solver, "tolerance", c.tolerance);
   positive(solver, "feasibility_tolerance", c.feasibility_tolerance);
+  nonNegative(solver, "elastic_weight", c.elastic_weight);
   solver.read("slsqp_coefficient_space", c.slsqp_coefficient_space);
   solver.read("slsqp_max_evaluations", c.slsqp_max_evaluations);
   if (c.slsqp_max_evaluations < 1) solver.fail("slsqp_max_evaluations", "must be >= 1");
