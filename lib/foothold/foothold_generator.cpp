@@ -158,6 +158,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
   search.extension = params_.safety_margin;
   search.exit_search = params_.step_over_search;
   search.unknown_is_unsafe = params_.unknown_is_unsafe;
+  search.unknown_after_known_is_unsafe = params_.unknown_after_known_is_unsafe;
   search.min_run_length = params_.min_edge_width;
 
   qp_.clearHalfPlanes();

@@ -50,6 +50,9 @@ struct FootholdParams {
   double safety_margin = 0.05;      // m kept from unsafe cells by the QP's safety half-planes
   double step_over_search = 0.40;   // m beyond the edge searched for the end of the unsafe run
   bool unknown_is_unsafe = false;   // NaN score cells count as unsafe
+  // NaN score cells after a known one on the edge search's line count as unsafe (an edge's
+  // shadow: a gap or a drop the sensor could not see into)
+  bool unknown_after_known_is_unsafe = true;
   double min_edge_width = 0.03;  // m: shorter unsafe runs on the search line are noise, not edges
   bool use_terrain = true;       // false: the perception-less baseline (--no-terrain)
   FootholdQpWeights weights;     // W_Corr, W_Prev (Eq. 3.8-3.9)

@@ -54,11 +54,15 @@ TerrainEdge searchTerrainEdge(const TerrainMap& map, const Position& start, cons
   const double search_end = edge.target_distance + settings.extension;
   const double total = search_end + settings.exit_search;
   Index last_unsafe(0, 0);
+  bool seen_known = false;
   traverseGridLine(
       map.geometry, start, start + total * edge.direction,
       [&](const Index& cell, double s_in, double) {
-        const bool unsafe = isUnsafe(TerrainMap::at(map.score_binary, map.geometry, cell),
-                                     settings.unknown_is_unsafe);
+        const float score = TerrainMap::at(map.score_binary, map.geometry, cell);
+        seen_known = seen_known || !std::isnan(score);
+        const bool unknown_unsafe =
+            settings.unknown_is_unsafe || (settings.unknown_after_known_is_unsafe && seen_known);
+        const bool unsafe = isUnsafe(score, unknown_unsafe);
         if (!edge.found) {
           if (s_in > search_end) return false;  // nothing unsafe on the way
           if (!unsafe) return true;
@@ -66,7 +70,7 @@ TerrainEdge searchTerrainEdge(const TerrainMap& map, const Position& start, cons
           edge.edge_distance = s_in;
           edge.edge = start + s_in * edge.direction;
           edge.edge_normal =
-              edgeNormal(scoreGradient(map, cell, settings.unknown_is_unsafe), -edge.direction);
+              edgeNormal(scoreGradient(map, cell, unknown_unsafe), -edge.direction);
           last_unsafe = cell;
           return true;
         }
@@ -83,7 +87,7 @@ TerrainEdge searchTerrainEdge(const TerrainMap& map, const Position& start, cons
         edge.exit_distance = s_in;
         edge.exit = start + s_in * edge.direction;
         edge.exit_normal =
-            edgeNormal(scoreGradient(map, last_unsafe, settings.unknown_is_unsafe), edge.direction);
+            edgeNormal(scoreGradient(map, last_unsafe, unknown_unsafe), edge.direction);
         return false;
       });
   return edge;

@@ -14,6 +14,11 @@ struct EdgeSearchSettings {
                               // (within the safety margin) still sees it
   double exit_search = 0.40;  // m beyond the edge searched for the end of the unsafe run
   bool unknown_is_unsafe = false;  // NaN score cells count as unsafe (else as not unsafe)
+  // NaN score cells the line reaches after a known cell count as unsafe: terrain the sensor
+  // saw up to a point and not beyond is the shadow of an edge, lower than the line of sight
+  // (a gap, a drop), of unknown depth. Cells never seen from the start of the line (behind
+  // the start pose, where the hind feet first step) stay as unknown_is_unsafe says.
+  bool unknown_after_known_is_unsafe = true;
   // m: an unsafe run shorter than this along the line is skipped as noise and the search goes
   // on behind it. A real edge makes a band as wide as the score's neighbourhood (normals and
   // curvature over a 5 cm radius: 4-5 cells of a 2 cm map); sensor noise makes single cells,

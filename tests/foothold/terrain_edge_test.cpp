@@ -141,12 +141,37 @@ TEST(TerrainEdge, UnknownCellsCountAsConfigured) {
     if (c.x() > 0.5 && c.x() < 0.54) map.score[i] = std::numeric_limits<float>::quiet_NaN();
   });
   EdgeSearchSettings settings;
+  settings.unknown_after_known_is_unsafe = false;
   EXPECT_FALSE(searchTerrainEdge(map.view(), {0.3, 0.0}, {0.7, 0.0}, settings).found);
   settings.unknown_is_unsafe = true;
   const TerrainEdge edge = searchTerrainEdge(map.view(), {0.3, 0.0}, {0.7, 0.0}, settings);
   ASSERT_TRUE(edge.found);
   EXPECT_NEAR(edge.edge.x(), 0.50, 1e-12);
   EXPECT_NEAR(edge.exit.x(), 0.54, 1e-12);
+}
+
+// The default: a hole in terrain seen up to its edge (the shadow of a gap) is unsafe; unknown
+// cells before the first known one (never seen, behind the start pose) are not.
+TEST(TerrainEdge, UnknownAfterKnownIsAHole) {
+  test::TestMap map(0.02, 100, 20, 0.0, -0.2);
+  map.forEachCell([&](std::size_t i, const Position& c) {
+    if (c.x() < 0.2 || (c.x() > 0.5 && c.x() < 0.6)) {
+      map.score[i] = std::numeric_limits<float>::quiet_NaN();
+    }
+  });
+  const EdgeSearchSettings settings;  // unknown_after_known_is_unsafe by default
+  const TerrainEdge hole = searchTerrainEdge(map.view(), {0.3, 0.0}, {0.7, 0.0}, settings);
+  ASSERT_TRUE(hole.found);
+  EXPECT_NEAR(hole.edge.x(), 0.50, 1e-12);
+  ASSERT_TRUE(hole.exit_found);
+  EXPECT_NEAR(hole.exit.x(), 0.60, 1e-12);
+  EXPECT_TRUE(hole.edge_normal.isApprox(Eigen::Vector2d(-1.0, 0.0)));
+  // From the never-seen strip into seen ground: nothing unsafe on the way.
+  EXPECT_FALSE(searchTerrainEdge(map.view(), {0.05, 0.0}, {0.4, 0.0}, settings).found);
+  // Backwards from seen ground into the never-seen strip: a hole too (seen up to its edge).
+  const TerrainEdge back = searchTerrainEdge(map.view(), {0.45, 0.0}, {0.15, 0.0}, settings);
+  ASSERT_TRUE(back.found);
+  EXPECT_NEAR(back.edge.x(), 0.20, 1e-12);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ void readConfig(const std::string& path, ToolConfig& config) {
   fh.read("safety_margin", p.safety_margin);
   fh.read("step_over_search", p.step_over_search);
   fh.read("unknown_is_unsafe", p.unknown_is_unsafe);
+  fh.read("unknown_after_known_is_unsafe", p.unknown_after_known_is_unsafe);
   fh.read("min_edge_width", p.min_edge_width);
   double reach_radius = kNotGiven;
   fh.read("reach_radius", reach_radius);

@@ -5,7 +5,8 @@
 //   horizon
 //   footholds: {feedforward_scale, feedback_gain, predict_hip, edge_weight, edge_sigma,
 //   critical_distance,
-//               safety_margin, step_over_search, unknown_is_unsafe, reach_radius,
+//               safety_margin, step_over_search, unknown_is_unsafe,
+//               unknown_after_known_is_unsafe, reach_radius,
 //               default_stance: nominal | hip,
 //               weights: {corrected_x, corrected_y, previous_x, previous_y},
 //               default_offset: {<leg name>: {x, y}, ...}}
