@@ -26,6 +26,7 @@ int maxSupportPhases(const std::vector<gait::GaitPattern>& gaits, double horizon
 void PlannerInput::resize(int legs) {
   p_w_hip = Matrix3X::Zero(3, legs);
   p_w_foot = Matrix3X::Zero(3, legs);
+  foot_radius = Eigen::VectorXd::Zero(legs);
   foot_contact.resize(0);
 }
 
@@ -89,13 +90,14 @@ void FootholdPlanner::tick(const PlannerInput& input, const TerrainMap* map) {
     const Vector3 liftoff_normal = generator_.normalAt(liftoff.head<2>(), map);
     const LegFoothold& target = result.legs[leg];
     SwingTrajectory& out = swings_[swing_count_];
+    const double radius = leg < input.foot_radius.size() ? input.foot_radius(leg) : 0.0;
     if (use_map) {
       const LayerView elevation(map->geometry, map->elevation);
       swing_planner_.plan(leg, swing.liftoff, liftoff, liftoff_normal, swing.touchdown,
-                          target.optimized, target.normal, &elevation, out);
+                          target.optimized, target.normal, &elevation, out, radius);
     } else {
       swing_planner_.plan(leg, swing.liftoff, liftoff, liftoff_normal, swing.touchdown,
-                          target.optimized, target.normal, nullptr, out);
+                          target.optimized, target.normal, nullptr, out, radius);
     }
     ++swing_count_;
   }

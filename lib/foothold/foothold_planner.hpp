@@ -34,7 +34,12 @@ struct PlannerInput {
   Vector3 v_w_base = Vector3::Zero();                 // measured base linear velocity (m/s)
   Eigen::Vector3d command = Eigen::Vector3d::Zero();  // v_x, v_y (m/s, heading frame), omega_z
   Matrix3X p_w_hip;   // 3 x legs (m), e.g. from the robot model's forward kinematics
-  Matrix3X p_w_foot;  // 3 x legs (m)
+  // 3 x legs (m): each foot's ground contact point (a spherical foot's centre minus its radius
+  // along the ground normal), the convention of the map, the footholds and the support polygons.
+  Matrix3X p_w_foot;
+  // Per leg (m): the foot sphere's radius. Swing trajectories are for the foot centre, this far
+  // along the normals off the ground points (SwingPlanner::plan). Zero: a point foot.
+  Eigen::VectorXd foot_radius;
   // Measured contact per leg; empty: trust the schedule. A leg counts as standing (its
   // position updates the plane and the edge search's start) when both agree.
   Eigen::Array<bool, Eigen::Dynamic, 1> foot_contact;

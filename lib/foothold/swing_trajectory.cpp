@@ -125,15 +125,14 @@ double SwingPlanner::highestCellAlong(const LayerView& elevation, const Position
 void SwingPlanner::plan(int leg, double t_liftoff, const Vector3& p_w_liftoff,
                         const Vector3& n_w_liftoff, double t_touchdown,
                         const Vector3& p_w_touchdown, const Vector3& n_w_touchdown,
-                        const LayerView* elevation, SwingTrajectory& out) const {
+                        const LayerView* elevation, SwingTrajectory& out,
+                        double foot_radius) const {
   if (!(t_touchdown > t_liftoff)) {
     throw std::invalid_argument("SwingPlanner::plan: touch-down must come after lift-off");
   }
   out.leg = leg;
   out.start = t_liftoff;
   out.duration = t_touchdown - t_liftoff;
-  out.liftoff = p_w_liftoff;
-  out.touchdown = p_w_touchdown;
   // A normal that is not a usable direction out of the ground falls back to vertical.
   auto unit_normal = [](const Vector3& n) {
     const double norm = n.norm();
@@ -142,6 +141,9 @@ void SwingPlanner::plan(int leg, double t_liftoff, const Vector3& p_w_liftoff,
   };
   out.liftoff_normal = unit_normal(n_w_liftoff);
   out.touchdown_normal = unit_normal(n_w_touchdown);
+  const double r = std::isfinite(foot_radius) ? std::max(foot_radius, 0.0) : 0.0;
+  out.liftoff = p_w_liftoff + r * out.liftoff_normal;
+  out.touchdown = p_w_touchdown + r * out.touchdown_normal;
   const double h = std::max(params_.normal_offset, params_.clearance);
   double apex = std::max(params_.apex_height, h);
   buildSegments(out, apex);
@@ -172,7 +174,7 @@ void SwingPlanner::plan(int leg, double t_liftoff, const Vector3& p_w_liftoff,
     const double phi = raised.position(t).z() - p.z();
     const double terrain = highestCellAlong(*elevation, p_prev.head<2>(), p.head<2>());
     // Conservative per chord: the lower end against the highest cell under it.
-    const double deficit = terrain + params_.clearance - std::min(p_prev.z(), p.z());
+    const double deficit = terrain + params_.clearance + r - std::min(p_prev.z(), p.z());
     if (deficit > kClearanceTolerance) {
       const double response = std::min(phi_prev, phi);
       if (response > kMinApexResponse) {
@@ -195,7 +197,9 @@ void SwingPlanner::plan(int leg, double t_liftoff, const Vector3& p_w_liftoff,
   for (int j = 1; j < samples; ++j) {
     const Vector3 p = out.position(sample_time(j));
     const double terrain = highestCellAlong(*elevation, p_prev.head<2>(), p.head<2>());
-    if (std::isfinite(terrain)) least = std::min(least, std::min(p_prev.z(), p.z()) - terrain);
+    if (std::isfinite(terrain)) {
+      least = std::min(least, std::min(p_prev.z(), p.z()) - r - terrain);
+    }
     p_prev = p;
   }
   out.min_clearance = std::isfinite(least) ? least : kNaN;

@@ -49,16 +49,16 @@ struct SwingParams {
 
 struct SwingTrajectory {
   int leg = 0;
-  Vector3 liftoff = Vector3::Zero();            // W, m
-  Vector3 touchdown = Vector3::Zero();          // W, m
+  Vector3 liftoff = Vector3::Zero();            // W, m: the foot centre at lift-off
+  Vector3 touchdown = Vector3::Zero();          // W, m: the foot centre at touch-down
   Vector3 liftoff_normal = Vector3::UnitZ();    // unit, W
   Vector3 touchdown_normal = Vector3::UnitZ();  // unit, W
   double apex_height = 0.0;  // m above max(liftoff.z, touchdown.z), after raising for clearance
   double start = 0.0;        // s, lift-off time
   double duration = 0.0;     // s
   std::array<SwingSegment, kSwingSegments> segments{};
-  // Smallest height of the transfer (K1-K3) above the map's highest cell under it (m); NaN
-  // without a map. clearance_met: min_clearance >= params.clearance (also true without a map).
+  // Smallest height of the transfer (K1-K3) above the map's highest cell under it (m; the
+  // foot's lowest point, its centre minus its radius); NaN without a map. clearance_met: min_clearance >= params.clearance (also true without a map).
   double min_clearance = 0.0;
   bool clearance_met = true;
 
@@ -88,12 +88,16 @@ class SwingPlanner {
   explicit SwingPlanner(const SwingParams& params = {});
   const SwingParams& params() const { return params_; }
 
-  // Plans the swing of `leg` from p_w_liftoff at t_liftoff to p_w_touchdown at t_touchdown
-  // (> t_liftoff). The normals are unit vectors out of the ground in W. `elevation` (may be null:
-  // no clearance check) is the map's elevation layer. Writes `out`; allocates nothing.
+  // Plans the swing of `leg` from the ground point p_w_liftoff at t_liftoff to the ground point
+  // p_w_touchdown at t_touchdown (> t_liftoff). The normals are unit vectors out of the ground
+  // in W. The trajectory is the foot's centre, foot_radius along each normal off its ground
+  // point (what the whole-body controller tracks, and what the robot state measures: a
+  // spherical foot touches the ground at its centre minus the radius along the normal), and the
+  // clearance holds for the sphere's lowest point. `elevation` (may be null: no clearance
+  // check) is the map's elevation layer. Writes `out`; allocates nothing.
   void plan(int leg, double t_liftoff, const Vector3& p_w_liftoff, const Vector3& n_w_liftoff,
             double t_touchdown, const Vector3& p_w_touchdown, const Vector3& n_w_touchdown,
-            const LayerView* elevation, SwingTrajectory& out) const;
+            const LayerView* elevation, SwingTrajectory& out, double foot_radius = 0.0) const;
 
  private:
   // Fills the four segments of `out` for the given apex height (all other inputs in `out`).

@@ -138,6 +138,48 @@ TEST(SwingPlanner, ClearsAFifteenCentimetreStepByTheClearance) {
   }
 }
 
+TEST(SwingPlanner, PlansTheFootCentreARadiusOffItsGroundPoints) {
+  // A 3 cm spherical foot over the 15 cm step, arriving on a 20-degree slope: the trajectory
+  // starts and ends at the ground points plus the radius along their normals, and its lowest
+  // point (centre minus radius, densely sampled against the map) keeps the clearance.
+  test::TestMap map(0.01, 120, 40, 0.0, -0.2);
+  map.stepX(0.50, 0.15);
+  const LayerView elevation(map.geometry, map.elevation.data());
+  constexpr double kRadius = 0.03;
+  SwingParams params;
+  params.apex_height = 0.02;  // raised for the clearance, by more for the sphere
+  SwingPlanner planner(params);
+  SwingTrajectory swing;
+  const Vector3 p0(0.405, 0.0, 0.0), p1(0.625, 0.0, 0.15);
+  const double a = 20.0 * M_PI / 180.0;
+  const Vector3 n1(-std::sin(a), 0.0, std::cos(a));
+  planner.plan(1, 2.0, p0, Vector3::UnitZ(), 2.35, p1, n1, nullptr, swing, kRadius);
+  EXPECT_LT((swing.position(2.0) - (p0 + kRadius * Vector3::UnitZ())).norm(), 1e-9);
+  EXPECT_LT((swing.position(2.35) - (p1 + kRadius * n1)).norm(), 1e-9);
+  EXPECT_LT((swing.touchdown - (p1 + kRadius * n1)).norm(), 1e-12);
+  // Clearance (vertical normals: an approach along a tilted one starts h cos(tilt) above the
+  // foothold, below the clearance whatever the radius).
+  planner.plan(1, 2.0, p0, Vector3::UnitZ(), 2.35, p1, Vector3::UnitZ(), &elevation, swing,
+               kRadius);
+  EXPECT_TRUE(swing.clearance_met);
+  EXPECT_GE(swing.min_clearance, params.clearance - 1e-6);
+  double least = 1e9;
+  for (int j = 0; j <= 20000; ++j) {
+    const double t =
+        swing.transferStart() + (swing.transferEnd() - swing.transferStart()) * j / 20000.0;
+    const Vector3 p = swing.position(t);
+    least = std::min(least, p.z() - kRadius - elevation.atPosition(p.head<2>()));
+  }
+  EXPECT_GE(least, params.clearance - 1e-6);
+  // With vertical normals the sphere's swing is the point foot's, raised by the radius.
+  SwingTrajectory point;
+  planner.plan(1, 2.0, p0, Vector3::UnitZ(), 2.35, p1, Vector3::UnitZ(), &elevation, point);
+  for (double t = 2.0; t <= 2.35; t += 0.001) {
+    EXPECT_LT((swing.position(t) - point.position(t) - kRadius * Vector3::UnitZ()).norm(), 1e-9)
+        << t;
+  }
+}
+
 TEST(SwingPlanner, ReportsAClearanceItCannotReach) {
   // A 0.5 m wall between the footholds with the apex capped at 0.2 m.
   test::TestMap map(0.01, 120, 40, 0.0, -0.2);

@@ -171,7 +171,8 @@ std::vector<io::Frame> walk(const WalkSpec& spec, bool with_footholds = true) {
     if (with_footholds) {
       std::vector<flatbuffers::Offset<fb::LegFoothold>> footholds;
       for (int l = 0; l < legs; ++l) {
-        const fb::Vec3 p = v3(target.col(l));
+        // Footholds are ground points: a radius below the centre of a foot standing there.
+        const fb::Vec3 p = v3(target.col(l) - r.model.leg(l).foot_radius * Vector3::UnitZ());
         const fb::Vec3 none(std::nan(""), std::nan(""), std::nan(""));
         const gait::SwingTiming swing = scheduler.currentOrNextSwing(l, t);
         footholds.push_back(fb::CreateLegFoothold(b.fbb(), swing.valid() ? swing.touchdown : t, &p,

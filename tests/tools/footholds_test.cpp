@@ -83,7 +83,9 @@ io::Frame state(double stamp, std::uint64_t seq, double x = 0.0, double v_x = 0.
   std::vector<flatbuffers::Offset<fb::FootState>> foot;
   const int n = feet < 0 ? model().numLegs() : feet;
   for (int i = 0; i < n; ++i) {
-    const fb::Vec3 p(h(0, i) + foot_dx, h(1, i), 0.0), f(0, 0, 50), nrm(0, 0, 1);
+    // A spherical foot resting on the flat ground: its centre is its radius above it.
+    const fb::Vec3 p(h(0, i) + foot_dx, h(1, i), model().leg(i).foot_radius), f(0, 0, 50),
+        nrm(0, 0, 1);
     foot.push_back(fb::CreateFootState(b.fbb(), true, &p, &f, &nrm));
   }
   const fb::Pose pose(vec(base), fb::Quat(1, 0, 0, 0));
@@ -267,7 +269,10 @@ TEST(Footholds, EachTickGetsItsFramesBeforeItsStateAndEverythingElsePasses) {
     EXPECT_EQ(t->trajectory()->degree(), 5);
     ASSERT_EQ(t->trajectory()->segments()->size(), 4u);
     EXPECT_EQ(t->trajectory()->segments()->Get(0)->coefficients()->size(), 18u);
-    EXPECT_LT((vec(t->touchdown()) - vec(fh.legs()->Get(t->leg())->optimized())).norm(), 1e-12);
+    // The swing is the foot centre's: it arrives a radius above the (flat) foothold.
+    const Vector3 centre = vec(fh.legs()->Get(t->leg())->optimized()) +
+                           model().leg(t->leg()).foot_radius * Vector3::UnitZ();
+    EXPECT_LT((vec(t->touchdown()) - centre).norm(), 1e-12);
     EXPECT_NEAR(t->apex_height(), 0.10, 1e-12);
   }
 }
@@ -384,17 +389,18 @@ TEST(Footholds, SwingOverAFifteenCentimetreStepClearsItByTheClearance) {
       EXPECT_LT((swingAt(*t, t4) - vec(t->touchdown())).norm(), 1e-9);
       if (t->leg() != 0) continue;  // the front leg goes up the step
       ++over_step;
-      EXPECT_NEAR(t->touchdown()->z(), 0.15, 1e-6);
-      EXPECT_NEAR(t->liftoff()->z(), 0.0, 1e-12);
+      const double radius = model().leg(0).foot_radius;
+      EXPECT_NEAR(t->touchdown()->z(), 0.15 + radius, 1e-6);  // the centre, on top of the step
+      EXPECT_NEAR(t->liftoff()->z(), radius, 1e-12);
       double least = 1e9;
       for (int j = 0; j <= 4000; ++j) {
         const Vector3 p = swingAt(*t, t1 + (t3 - t1) * j / 4000.0);
-        least = std::min(least, p.z() - ground(p));
+        least = std::min(least, p.z() - radius - ground(p));  // the sphere's lowest point
       }
       EXPECT_GE(least, clearance - 1e-6);
       for (int j = 0; j <= 4000; ++j) {
         const Vector3 p = swingAt(*t, t0 + (t4 - t0) * j / 4000.0);
-        EXPECT_GE(p.z() - ground(p), -1e-6) << j;
+        EXPECT_GE(p.z() - radius - ground(p), -1e-6) << j;
       }
     }
     EXPECT_EQ(over_step, 1);

@@ -282,7 +282,11 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
       if (m == 0) {
         foot.p_w_foot = p_w_foot_[l];
       } else if (footholds != nullptr && footholds->legs()->Get(l)->optimized() != nullptr) {
-        const Vector3 target = vec(*footholds->legs()->Get(l)->optimized());
+        // Footholds are ground points, the kinematics' feet are foot centres (as measured):
+        // the centre stands the foot's radius above its foothold (vertically: within the
+        // 2 cm kinematic margin of the normal's direction on slopes up to 30 degrees).
+        const Vector3 target = vec(*footholds->legs()->Get(l)->optimized()) +
+                               model_.leg(l).foot_radius * Vector3::UnitZ();
         foot.p_w_foot = target + (m - 1) * (target - p_w_last_stance_[l]);
       } else {
         foot.p_w_foot = p_w_last_stance_[l];  // no footholds yet: it lands where it lifted off

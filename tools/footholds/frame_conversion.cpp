@@ -51,13 +51,24 @@ void fillPlannerInput(const io::Frame& frame, const robot::RobotModel& model,
                     : Vector3::Zero();
   const Matrix3 w_R_b = w_q_b.toRotationMatrix();
   if (in.foot_contact.size() != legs) in.foot_contact.resize(legs);
+  if (in.foot_radius.size() != legs) in.foot_radius = Eigen::VectorXd::Zero(legs);
   for (int leg = 0; leg < legs; ++leg) {
     in.p_w_hip.col(leg) = in.p_w_base + w_R_b * model.leg(leg).b_p_hip;
     const fb::FootState* foot = state.feet()->Get(leg);
     const fb::Vec3* fp = foot->position();
     if (fp == nullptr)
       malformed(frame, "RobotState foot " + std::to_string(leg) + " without position");
-    in.p_w_foot.col(leg) = Vector3(fp->x(), fp->y(), fp->z());
+    // The state measures the foot's centre; the planner works on ground points (the map's):
+    // the centre minus the radius along the contact normal (vertical in the air).
+    Vector3 normal = Vector3::UnitZ();
+    if (const fb::Vec3* n = foot->normal(); foot->contact() && n != nullptr) {
+      const Vector3 measured(n->x(), n->y(), n->z());
+      const double norm = measured.norm();
+      if (std::isfinite(norm) && norm > 0.5 && measured.z() > 0.0) normal = measured / norm;
+    }
+    const double radius = model.leg(leg).foot_radius;
+    in.foot_radius(leg) = radius;
+    in.p_w_foot.col(leg) = Vector3(fp->x(), fp->y(), fp->z()) - radius * normal;
     in.foot_contact(leg) = foot->contact();
   }
 }
