@@ -123,10 +123,11 @@ struct MotionConfig {
   double zmp_margin = 0.02;                   // m, inside polygons of >= 3 vertices
   // kappa: the stance feet's normal force at least kappa m g at every constraint sample
   // (unilateral contact; it bounds the CoM's downward acceleration by (1 - kappa) g on flat
-  // ground). 0: no such rows. Off by default: as hard rows at 0.5 they kept the dynamic
-  // lateral walk from falling (it still does not make progress) but made com-plan infeasible
-  // for 0.1 s on one of 10 seeds of the 14 cm step, which then fell.
-  double min_normal_force = 0.0;
+  // ground). 0: no such rows. The ZMP rows are scaled by that force, so without a floor a plan
+  // near free fall satisfies any of them. At 0.5 the rows made com-plan infeasible for 0.1 s
+  // on one of 10 seeds of the 14 cm step (before the elastic mode), which then fell; 0.1 only
+  // rules out plans that pull on the ground.
+  double min_normal_force = 0.1;
   // Softened rows add weight * max(0, -h)^2 (h in m for the ZMP, m^2 for the kinematics).
   double zmp_soft_weight = 1e4;    // line and point support (4.2.5)
   int kinematic_soft_samples = 2;  // first samples with softened limits (4.3.3)
