@@ -151,10 +151,11 @@ struct MotionConfig {
   double time_limit = 0.0;              // s, 0 = none
   double tolerance = 1e-5;              // step and KKT tolerance of the SQP
   double feasibility_tolerance = 1e-6;  // max constraint violation accepted as feasible
-  // Elastic mode: when a QP subproblem is infeasible, the hard rows it cannot meet become
-  // softened rows with this weight (units of the rows: m for the ZMP and the final box, m^2
-  // for the kinematics) for the rest of the solve, and the plan minimizes their violation
-  // (status Relaxed) instead of being dropped for the previous one. 0: no elastic mode.
+  // Elastic mode: when a QP subproblem is infeasible, the leg-reach and final-box rows it cannot
+  // meet become softened rows with this weight (their units: m^2 for the kinematics, m or rad
+  // for the final box) for the rest of the solve, and the plan minimizes their violation
+  // (status Relaxed) instead of being dropped for the previous one. The ZMP and normal-force
+  // rows are never relaxed. 0: no elastic mode.
   double elastic_weight = 1e5;
   // SLSQP's variables: knot states (false, the SQP's elimination; fast enough for tests) or the
   // coefficients of Eq. 4.5 with explicit junction equalities (true, the thesis' form).

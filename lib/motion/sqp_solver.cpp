@@ -52,22 +52,30 @@ double builtHardViolation(const MotionProblem& p, const VectorX& c) {
   return v;
 }
 
-// Elastic mode, one escalation: first the hard rows violated at the current point (a foot out
-// of reach, a ZMP outside its polygon: what makes the linearization infeasible), then every
-// hard row. Returns false when nothing is left to relax.
+// The rows the elastic mode may relax: the legs' reach and the final box, what a motion can
+// miss by a little and still be walked. The ZMP and normal-force rows are the motion's balance:
+// a plan that breaks them tips the robot over, and is worse than the previous plan.
+bool relaxable(const InequalityRow& r) {
+  return r.type == RowType::kKinematicMin || r.type == RowType::kKinematicMax ||
+         r.type == RowType::kFinalBox;
+}
+
+// Elastic mode, one escalation: first the relaxable hard rows violated at the current point (a
+// foot out of reach: what makes the linearization infeasible), then every relaxable hard row.
+// Returns false when nothing is left to relax.
 bool relaxForInfeasibleQp(MotionProblem& p, const VectorX& c, double weight) {
   if (!(weight > 0.0)) return false;
   bool relaxed = false;
   const int m = static_cast<int>(c.size());
   for (int i = 0; i < m; ++i) {
-    if (p.rows()[i].penalty == 0.0 && c(i) < 0.0) {
+    if (p.rows()[i].penalty == 0.0 && relaxable(p.rows()[i]) && c(i) < 0.0) {
       p.relaxRow(i, weight);
       relaxed = true;
     }
   }
   if (relaxed) return true;
   for (int i = 0; i < m; ++i) {
-    if (p.rows()[i].penalty == 0.0) {
+    if (p.rows()[i].penalty == 0.0 && relaxable(p.rows()[i])) {
       p.relaxRow(i, weight);
       relaxed = true;
     }
