@@ -102,9 +102,10 @@ stride_add_loop_test(NAME stride_loop_flat_trot_fast
   MIN_DISTANCE 3.5 MAX_VEL_RMS 0.1 REQUIRE_SUCCESS TIMEOUT 600)
 
 # The terrain benchmark suite's CI subset (examples/pipelines/terrain-suite.sh, README "The
-# terrain benchmark suite"): three cells the current loop walks cleanly, seed 1 (the seed
-# jitters placement, start pose and a 1 cm overlay): the 15 cm step up and down, the 15 cm step
-# down and a 20 N s lateral push while trotting, 40 s simulated. Each must succeed without a
+# terrain benchmark suite"): five cells the current loop walks cleanly, seed 1 (the seed
+# jitters placement, start pose and a 1 cm overlay): the 15 and 20 cm steps up and down, the
+# 15 cm step down, the 15 cm gap (which needs the edge search's hole rule: the camera cannot
+# see into it) and a 20 N s lateral push while trotting, 72 s simulated. Each must succeed without a
 # fall or hip-to-foot violation, with MotionPlans (terrain_suite_subset.sh); never on time.
 find_program(STRIDE_JQ jq)
 find_program(STRIDE_PARALLEL parallel)
@@ -113,6 +114,6 @@ if(STRIDE_JQ AND STRIDE_PARALLEL AND STRIDE_GNUPLOT AND EXISTS /usr/bin/python3)
   add_test(NAME stride_loop_terrain_suite_subset
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terrain_suite_subset.sh ${tools}
       ${CMAKE_CURRENT_BINARY_DIR}/terrain-suite-subset
-      "step-up-down:15cm step-down:15cm push:20Ns")
+      "step-up-down:15cm step-up-down:20cm step-down:15cm gap:15cm push:20Ns")
   set_tests_properties(stride_loop_terrain_suite_subset PROPERTIES LABELS "loop" TIMEOUT 900)
 endif()
