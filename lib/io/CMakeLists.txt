@@ -1,5 +1,6 @@
 # lib/io: frames, the binary and JSON Lines codecs, the reflection-driven checks.
 target_sources(stride PRIVATE
+  delta_frame.cpp
   eigen_view.cpp
   error.cpp
   field_path.cpp
@@ -14,5 +15,6 @@ target_sources(stride PRIVATE
   schema.cpp
   utf8.cpp
   writer.cpp)
-# Compressed records (formats/README.md, "Compressed files").
-target_link_libraries(stride PRIVATE PkgConfig::ZSTD)
+# Compressed records (formats/README.md, "Compressed files"); CRC-32 of delta frames (zlib).
+find_package(ZLIB REQUIRED)
+target_link_libraries(stride PRIVATE PkgConfig::ZSTD ZLIB::ZLIB)

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "stride/formats/frame_generated.h"
+#include "stride/io/delta_frame.hpp"
 #include "stride/io/error.hpp"
 #include "stride/io/json_parser.hpp"
 
@@ -23,6 +24,8 @@ constexpr std::size_t kPrefixSize = sizeof(std::uint32_t);
 constexpr std::size_t kFirstChunk = 64 * 1024;
 
 constexpr std::uint8_t kZstdMagic[4] = {0x28, 0xb5, 0x2f, 0xfd};
+// A size-prefixed FlatBuffer keeps its identifier after the length prefix and the root offset.
+constexpr std::size_t kIdentifierAt = 2 * kPrefixSize;
 
 bool isBlank(const std::string& s) {
   return s.find_first_not_of(" \t\r\n") == std::string::npos;
@@ -142,17 +145,17 @@ bool Reader::next(Frame& frame) {
 }
 
 bool Reader::detectEncoding() {
-  // A size-prefixed FlatBuffer keeps its identifier after the length prefix and the root
-  // offset; every frame is longer than that, so waiting for these bytes never stalls lockstep.
-  constexpr std::size_t kIdentifierAt = 2 * kPrefixSize;
+  // Every frame is longer than its identifier's end, so waiting for these bytes never stalls
+  // lockstep.
   constexpr std::size_t kSniff = kIdentifierAt + flatbuffers::kFileIdentifierLength;
   while (available() < kSniff && fill()) {
   }
   if (available() == 0) return false;
   const std::uint8_t* p = staging_.get() + begin_;
   const std::size_t n = available();
-  if (n >= kSniff && std::memcmp(p + kIdentifierAt, fb::FrameIdentifier(),
-                                 flatbuffers::kFileIdentifierLength) == 0) {
+  if (n >= kSniff && (std::memcmp(p + kIdentifierAt, fb::FrameIdentifier(),
+                                  flatbuffers::kFileIdentifierLength) == 0 ||
+                      isDeltaFrame(p))) {
     encoding_ = Encoding::Binary;
     return true;
   }
@@ -225,6 +228,11 @@ bool Reader::nextBinary(Frame& frame) {
   }
   frame.json_.clear();
   ++frames_;
+  if (total >= kIdentifierAt + flatbuffers::kFileIdentifierLength && isDeltaFrame(bytes.data())) {
+    if (!delta_) delta_ = std::make_unique<DeltaDecoder>();
+    std::string reason = delta_->restore(bytes);
+    if (!reason.empty()) throw FormatError(index, offset, std::move(reason));
+  }
   frame.adopt(Encoding::Binary, index, offset);
   return true;
 }

@@ -11,6 +11,10 @@
 // formats/README.md "Compressed files") is decompressed on the way in, below the framing: frame
 // indices and byte offsets in messages count the decompressed stream.
 //
+// A delta frame (identifier "STRX": ElevationMap and PointCloud frames in a record file,
+// delta_frame.hpp) is restored to the frame's original bytes before it is checked; one that
+// cannot be restored exactly is malformed input.
+//
 // Hostile input costs little: the length prefix (or the JSON line length) is checked against
 // the frame-size limit before anything is allocated, and a frame's buffer grows only as its
 // bytes actually arrive, so a prefix that lies costs at most about twice what was sent. Every
@@ -26,6 +30,7 @@
 
 namespace stride::io {
 
+class DeltaDecoder;
 class JsonParser;
 
 struct ReaderOptions {
@@ -77,6 +82,7 @@ class Reader {
   bool sniffed_ = false;  // the first bytes were checked for the zstd magic
   struct Decompressor;
   std::unique_ptr<Decompressor> zstd_;
+  std::unique_ptr<DeltaDecoder> delta_;  // made at the first delta frame
 };
 
 }  // namespace stride::io

@@ -53,6 +53,10 @@ void Writer::compress(int level) {
   zstd_ = std::move(z);
 }
 
+void Writer::storeDeltas() {
+  if (encoding_ == Encoding::Binary) delta_ = std::make_unique<DeltaEncoder>();
+}
+
 void Writer::write(const Frame& frame) {
   ++frames_;
   if (encoding_ == Encoding::Json) {
@@ -65,7 +69,15 @@ void Writer::write(const Frame& frame) {
     flushIfFull();
     return;
   }
-  const auto bytes = frame.bytes();
+  if (delta_ && DeltaEncoder::applies(frame)) {
+    delta_->encode(frame, delta_bytes_);
+    writeBinary({delta_bytes_.data(), delta_bytes_.size()});
+    return;
+  }
+  writeBinary(frame.bytes());
+}
+
+void Writer::writeBinary(std::span<const std::uint8_t> bytes) {
   if (bytes.size() >= kBigFrame) {
     // The frames before it and the frame itself in one call, without copying the frame.
     std::string pending;

@@ -7,10 +7,13 @@
 // frames written as the binary the parser produced. A big binary frame is not copied into the
 // buffer: it leaves with the buffered frames before it in one writev(2).
 //
-// Two options, both off by default:
+// Three options, all off by default:
 //   * compress(level): the stream goes out as one zstd frame (records, formats/README.md
 //     "Compressed files"); compression runs on a libzstd worker thread, and finish() (or the
 //     destructor) ends the zstd frame. Never for the pipes between stages.
+//   * storeDeltas(): binary ElevationMap and PointCloud frames go out as delta frames
+//     (delta_frame.hpp, formats/README.md "Delta frames"), which every Reader restores to the
+//     original bytes. For record files only, with compress(): never for the pipes.
 //   * setWaitLimit(s): on a non-blocking descriptor, a write that cannot make progress for s
 //     throws OutputError with timedOut() (simulate's --timeout towards its controller).
 //
@@ -20,9 +23,11 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include "stride/io/delta_frame.hpp"
 #include "stride/io/frame.hpp"
 
 namespace stride::io {
@@ -36,6 +41,8 @@ class Writer {
 
   // zstd level 1..19 for everything written from now on (call before the first write).
   void compress(int level);
+  // Delta frames for ElevationMap and PointCloud (binary encoding only; call before writing).
+  void storeDeltas();
   // Longest time a write may wait for a non-blocking descriptor to take bytes.
   void setWaitLimit(std::chrono::duration<double> limit) { wait_limit_ = limit; }
 
@@ -52,6 +59,7 @@ class Writer {
 
  private:
   struct Compressor;
+  void writeBinary(std::span<const std::uint8_t> bytes);
   void send(const std::uint8_t* data, std::size_t n, const std::uint8_t* more = nullptr,
             std::size_t more_n = 0);
   void writeAll(const std::uint8_t* data, std::size_t n, const std::uint8_t* more = nullptr,
@@ -66,6 +74,8 @@ class Writer {
   std::uint64_t bytes_ = 0;
   std::optional<std::chrono::duration<double>> wait_limit_;
   std::unique_ptr<Compressor> zstd_;
+  std::unique_ptr<DeltaEncoder> delta_;
+  AlignedBytes delta_bytes_;
 };
 
 }  // namespace stride::io

@@ -4,6 +4,7 @@ stride_add_gtest(NAME stride_test_io
   SOURCES
     codec_test.cpp
     compressed_stream_test.cpp
+    delta_frame_test.cpp
     eigen_view_test.cpp
     field_path_test.cpp
     frame_builder_test.cpp
@@ -13,7 +14,8 @@ stride_add_gtest(NAME stride_test_io
     reader_test.cpp
     sample_frames.cpp
   LABELS sanitize)
-target_link_libraries(stride_test_io PRIVATE PkgConfig::ZSTD)
+find_package(ZLIB REQUIRED)  # CRC-32 of delta frames, as the format says
+target_link_libraries(stride_test_io PRIVATE PkgConfig::ZSTD ZLIB::ZLIB)
 
 # --- sanitize preset ------------------------------------------------------------------------
 # `sanitize-targets` builds everything the sanitize test preset runs (tests labelled
@@ -42,7 +44,7 @@ if(STRIDE_FUZZ)
   add_dependencies(fuzz_reader stride_schema)
   target_include_directories(fuzz_reader PRIVATE ${STRIDE_INCLUDE_DIR} ${STRIDE_GENERATED_DIR})
   target_link_libraries(fuzz_reader PRIVATE Eigen3::Eigen flatbuffers::flatbuffers_shared
-                        PkgConfig::ZSTD)
+                        PkgConfig::ZSTD ZLIB::ZLIB)
   target_compile_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_reader PRIVATE -fsanitize=fuzzer)
   set_property(GLOBAL APPEND PROPERTY STRIDE_SANITIZE_TARGETS fuzz_reader)
