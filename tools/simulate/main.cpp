@@ -197,7 +197,10 @@ void run(tool::Tool& t, const Options& o) {
       throw tool::ToolError(tool::kExitIoError,
                             "--record: cannot create " + o.record + ": " + std::strerror(errno));
     to_record = std::make_unique<io::Writer>(record_fd, encoding);
-    if (o.record_compression > 0) to_record->compress(o.record_compression);
+    if (o.record_compression > 0) {
+      to_record->compress(o.record_compression);
+      to_record->storeDeltas();  // maps and clouds as delta frames: formats/README.md
+    }
   }
   std::unique_ptr<FrameSource> from_pipeline;
   int input_fd = -1;
