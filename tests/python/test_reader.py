@@ -59,7 +59,10 @@ class Reader(unittest.TestCase):
         scenario.write_text(SCENARIO.format(robots=SOURCE / "examples/robots"))
         cls.record = tmp / "record.strd"
         run(SIMULATE, "--scenario", str(scenario), "--hold", "--record", str(cls.record))
-        cls.binaries = [cls.examples, cls.record]
+        # The golden stream of delta frames (tests/io/data, lib/io's format test): maps that
+        # moved, of two sources and two resolutions, and clouds.
+        cls.deltas = SOURCE / "tests/io/data/delta-frames.strd"
+        cls.binaries = [cls.examples, cls.record, cls.deltas]
         try:
             import zstandard
         except ImportError:
@@ -167,6 +170,23 @@ class Reader(unittest.TestCase):
             list(stride.read(bad))
         bad.write_bytes(data[:4] + b"\0\0\0\0XXXX" + data[12:])
         with self.assertRaisesRegex(stride.FormatError, "frame 0 at byte 0: file identifier"):
+            list(stride.read(bad))
+        # A delta frame's CRC-32 (the last trailer byte of the first map, frame 2), and the
+        # first map dropped (the next one's reference is missing).
+        data = bytearray(self.deltas.read_bytes())
+        starts, at = [], 0
+        while at < len(data):
+            starts.append(at)
+            at += 4 + int.from_bytes(data[at:at + 4], "little")
+        corrupt = bytearray(data)
+        corrupt[starts[3] - 1] ^= 0x01
+        bad.write_bytes(bytes(corrupt))
+        with self.assertRaisesRegex(stride.FormatError,
+                                    f"frame 2 at byte {starts[2]}: delta frame: the restored "
+                                    "map's CRC-32"):
+            list(stride.read(bad))
+        bad.write_bytes(bytes(data[:starts[2]] + data[starts[3]:]))
+        with self.assertRaisesRegex(stride.FormatError, "not the previous map"):
             list(stride.read(bad))
 
 

@@ -22,6 +22,9 @@ from ._schema import SCHEMA
 
 ZSTD_MAGIC = b"\x28\xb5\x2f\xfd"
 FILE_IDENTIFIER = b"STRD"
+DELTA_IDENTIFIER = b"STRX"  # a delta frame of a record (formats/README.md, "Delta frames")
+_NO_REFERENCE = (1 << 64) - 1
+_UNKNOWN_WORD = 0x7fc00000
 MAX_FRAME_SIZE = 256 << 20  # the tools' default --max-frame-size
 
 _DTYPES = {
@@ -201,9 +204,110 @@ def _read_exactly(source, n):
     return b"".join(chunks)
 
 
+def _planes(buf, start, n):
+    """The n words stored as four byte planes at buf[start:], as uint32."""
+    planes = np.frombuffer(buf, np.uint8, 4 * n, start).reshape(4, n).astype(np.uint32)
+    return planes[0] | planes[1] << 8 | planes[2] << 16 | planes[3] << 24
+
+
+def _vector_at(table, slot):
+    """(start, length) of the vector in field `slot` (its vtable offset) of a generated table."""
+    o = table._tab.Offset(slot)
+    if o == 0:
+        return None
+    return table._tab.Vector(o), table._tab.VectorLen(o)
+
+
+class _DeltaDecoder:
+    """Restores the delta frames of a record in stream order, as lib/io/delta_frame.cpp."""
+
+    def __init__(self):
+        self.maps = {}  # source -> (seq, crc, resolution, nx, ny, ox, oy, {name: words})
+
+    def restore(self, buf, where):
+        import zlib
+        from stride.fb.Frame import Frame as FbFrame
+        from stride.fb.ElevationMap import ElevationMap
+        from stride.fb.PointCloud import PointCloud
+
+        if len(buf) < 12 + 16:
+            raise FormatError(f"{where}: delta frame of {len(buf)} bytes is too small")
+        ref_seq, ref_crc, crc = struct.unpack_from("<QII", buf, len(buf) - 16)
+        del buf[len(buf) - 16:]
+        buf[4:8] = FILE_IDENTIFIER
+        root = FbFrame.GetRootAs(buf, 0)
+        t = root.PayloadType()
+        source = root.Source()
+        source = b"" if source is None else bytes(source)
+        table = root.Payload()
+        if t == _PAYLOAD_NAMES.index("ElevationMap") + 1 and table is not None:
+            m = ElevationMap()
+            m.Init(table.Bytes, table.Pos)
+            ref = None
+            if ref_seq != _NO_REFERENCE:
+                ref = self.maps.get(source)
+                if ref is None or ref[0] != ref_seq or ref[1] != ref_crc:
+                    raise FormatError(f"{where}: delta frame: the map is predicted from the map "
+                                      f"of tick {ref_seq}, which is not the previous map from "
+                                      f"{source.decode('utf-8', 'replace')!r} in this stream")
+            nx, ny, res = m.Nx(), m.Ny(), m.Resolution()
+            origin = m.Origin()
+            ox, oy = (origin.X(), origin.Y()) if origin is not None else (None, None)
+            restored = {}
+            for j in range(m.LayersLength()):
+                layer = m.Layers(j)
+                at = _vector_at(layer, 6)
+                if at is None:
+                    continue
+                start, n = at
+                pred = np.full(n, _UNKNOWN_WORD, np.uint32)
+                name = layer.Name()
+                if (ref is not None and origin is not None and nx > 0 and n == nx * ny
+                        and ref[2] == res and name is not None and bytes(name) in ref[7]):
+                    qx, qy = (ox - ref[5]) / res, (oy - ref[6]) / res
+                    words = ref[7][bytes(name)]
+                    if abs(qx) < 1e9 and abs(qy) < 1e9 and words.size == ref[3] * ref[4]:
+                        dx, dy = int(np.floor(qx + 0.5)), int(np.floor(qy + 0.5))
+                        rnx, rny = ref[3], ref[4]
+                        src = words.reshape(rny, rnx)
+                        dst = pred.reshape(ny, nx)
+                        y0, y1 = max(0, -dy), min(ny, rny - dy)
+                        x0, x1 = max(0, -dx), min(nx, rnx - dx)
+                        if y0 < y1 and x0 < x1:
+                            dst[y0:y1, x0:x1] = src[y0 + dy:y1 + dy, x0 + dx:x1 + dx]
+                words = _planes(buf, start, n) ^ pred
+                buf[start:start + 4 * n] = words.astype("<u4").tobytes()
+                if name is not None:
+                    restored[bytes(name)] = words
+            if zlib.crc32(buf) != crc:
+                raise FormatError(f"{where}: delta frame: the restored map's CRC-32 does not "
+                                  "match the record's (a corrupt record)")
+            self.maps[source] = (root.Seq(), crc, res, nx, ny, ox or 0.0, oy or 0.0, restored)
+            return
+        if t == _PAYLOAD_NAMES.index("PointCloud") + 1 and table is not None:
+            c = PointCloud()
+            c.Init(table.Bytes, table.Pos)
+            at = _vector_at(c, 10)
+            if at is not None:
+                start, n = at
+                w = _planes(buf, start, n)
+                k = n - n % 3
+                w[:k] = np.bitwise_xor.accumulate(w[:k].reshape(-1, 3), axis=0).ravel()
+                for i in range(k, n):  # a malformed tail (the tools refuse it after this)
+                    w[i] ^= w[i - 3] if i >= 3 else 0
+                buf[start:start + 4 * n] = w.astype("<u4").tobytes()
+            if zlib.crc32(buf) != crc:
+                raise FormatError(f"{where}: delta frame: the restored cloud's CRC-32 does not "
+                                  "match the record's (a corrupt record)")
+            return
+        raise FormatError(f"{where}: delta frame of payload type {t}: only ElevationMap and "
+                          "PointCloud frames are stored as delta frames")
+
+
 def _binary_frames(source, max_frame_size):
     from stride.fb.Frame import Frame as FbFrame
 
+    deltas = None
     index = offset = 0
     while True:
         prefix = _read_exactly(source, 4)
@@ -220,6 +324,10 @@ def _binary_frames(source, max_frame_size):
         if len(buf) < size:
             raise FormatError(f"frame {index} at byte {offset}: stream ends after {len(buf)} "
                               f"of {size} bytes")
+        if buf[4:8] == DELTA_IDENTIFIER:
+            buf = bytearray(buf)
+            deltas = deltas or _DeltaDecoder()
+            deltas.restore(buf, f"frame {index} at byte {offset}")
         if buf[4:8] != FILE_IDENTIFIER:
             raise FormatError(f"frame {index} at byte {offset}: file identifier "
                               f"{bytes(buf[4:8])!r}, not {FILE_IDENTIFIER!r}")
