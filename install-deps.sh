@@ -23,6 +23,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   # tools around the streams
   parallel gnuplot-nox jq man-db groff-base python3
+  # sweeps over ssh hosts, shown by tests/tools/sweep_ssh.sh with a private sshd on a spare
+  # port (on a systemd machine the package also enables the system's ssh service:
+  # `systemctl disable --now ssh` if that is not wanted)
+  openssh-server
   # looking at a run (issue 19): MCAP chunks, the Python reader, frames view, its browser test
   liblz4-dev               # frames mcap: lz4-compressed chunks (zstd: libzstd-dev above)
   python3-flatbuffers python3-numpy python3-zstandard  # lib/python/stride (Debian's python3)

@@ -120,3 +120,15 @@ if(TARGET frames AND TARGET simulate)
     FRAMES_BINARY="$<TARGET_FILE:frames>" SIMULATE_BINARY="$<TARGET_FILE:simulate>")
   add_dependencies(stride_test_tools_example_robots frames simulate)
 endif()
+
+# Scale-out: examples/pipelines/sweep.sh --sshloginfile over two logins to a private sshd on a
+# spare port (its own host key, config and authorized key in a temporary directory, stopped at
+# the end); the CSV has the rows of the local sweep. Skipped, with the reason, when no sshd can
+# be started here (exit 77).
+if(TARGET frames AND TARGET simulate)
+  add_test(NAME stride_tools_sweep_ssh
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ssh.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/sweep-ssh)
+  set_tests_properties(stride_tools_sweep_ssh PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                       LABELS "tools")
+endif()
