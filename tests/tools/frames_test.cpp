@@ -190,6 +190,45 @@ TEST(FramesCat, ConvertsBothWaysAndPassesThroughBytes) {
   EXPECT_EQ(frames({"cat", "--json", "--binary"}).status, 64);
 }
 
+// A record's delta frames (formats/README.md "Delta frames"): `frames cat` gives the plain
+// stream of the frames written, byte for byte, and `--json` the same JSON; a corrupt delta is
+// malformed input naming its frame.
+TEST(FramesCat, RestoresARecordsDeltaFrames) {
+  std::vector<io::Frame> f = test::sampleFrames();
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    fb::FrameT map = test::elevationMapObject(40, 30, 4);
+    map.seq = 100 + k;
+    map.payload.AsElevationMap()->origin = std::make_unique<fb::Vec2>(-1.0 + 0.02 * k, -0.5);
+    map.payload.AsElevationMap()->layers[0]->data[7 * k] += 0.5f;
+    f.push_back(test::pack(map));
+  }
+  auto record = [&](int level) {
+    test::MemoryFd out;
+    {
+      io::Writer w(out.fd(), io::Encoding::Binary);
+      if (level > 0) w.compress(level);
+      w.storeDeltas();
+      for (const io::Frame& frame : f) w.write(frame);
+      w.finish();
+    }
+    return out.contents();
+  };
+  const std::string plain = binaryStream(f);
+  const ProcessResult cat = frames({"cat"}, record(3));
+  ASSERT_EQ(cat.status, 0) << cat.err;
+  EXPECT_EQ(cat.out, plain);
+  EXPECT_EQ(frames({"cat", "--json"}, record(3)).out, test::encode(f, io::Encoding::Json));
+  // The last map's first layer, one bit: the stored (uncompressed) record's last frame.
+  std::string stored = record(0);
+  const std::size_t stored_last = stored.size() - f.back().bytes().size() - 16;
+  const auto* data = f.back().payload<fb::ElevationMap>()->layers()->Get(0)->data();
+  const std::size_t at =
+      reinterpret_cast<const std::uint8_t*>(data->Data()) - f.back().bytes().data();
+  stored[stored_last + at + 3] ^= 0x10;
+  expectMalformed(frames({"cat"}, stored), f.size() - 1, stored_last,
+                  "delta frame: the restored map's CRC-32");
+}
+
 TEST(FramesCat, ConcatenatesFilesAndStdinInOrderAndDrops) {
   const auto f = test::sampleFrames();
   const std::string a = ::testing::TempDir() + "frames_cat_a.strd";
