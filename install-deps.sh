@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
-  # libraries (design.md, "Dependencies")
+  # libraries (every one a Debian 12 package; nothing is vendored)
   libeigen3-dev            # all linear algebra
   flatbuffers-compiler libflatbuffers-dev  # flatc, streams, JSON
   libpcl-dev               # point-cloud preprocessing, PCD files

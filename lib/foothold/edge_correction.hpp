@@ -6,8 +6,8 @@
 
 namespace stride::foothold {
 
-// Eq. 3.4: f = w exp(-|r_des - r_edge|^2 / (2 sigma^2)). equations.md's choice: max f = w (the
-// text's 1/sqrt(2 pi sigma^2) factor dropped), so w is the largest pull-back in metres.
+// Eq. 3.4: f = w exp(-|r_des - r_edge|^2 / (2 sigma^2)). stride's choice: max f = w, as the thesis
+// says (its 1/sqrt(2 pi sigma^2) factor dropped), so w is the largest pull-back in metres.
 inline double gaussianEdgeWeight(const Position& r_des, const Position& r_edge, double sigma,
                                  double w) {
   return w * std::exp(-(r_des - r_edge).squaredNorm() / (2.0 * sigma * sigma));

@@ -321,7 +321,7 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
     }
     has_previous_ = true;
   } else {
-    // A failing solver is not an error (design.md): keep the previous solution, or the
+    // A failing solver is not an error: keep the previous solution, or the
     // corrected footholds before there is one.
     solve.kept_previous = true;
     for (int i = 0; i < legs_; ++i) {

@@ -20,9 +20,10 @@ inline Position feedForwardFoothold(const Position& r_def, const Position& r_bee
   return r_def + w_ff * (v_desired + rotation);
 }
 
-// Eq. 3.2: r_FB = w_FB sqrt(h / g) (v - v_desired): measured minus desired (equations.md's
-// choice, the capture-point sign: a robot faster than commanded steps further ahead). h: hip
-// height above the terrain along gravity (m), clamped at 0.
+// Eq. 3.2: r_FB = w_FB sqrt(h / g) (v - v_desired): measured minus desired (stride's
+// choice where the thesis' text lost which velocity carries the bar; the capture-point sign: a
+// robot faster than commanded steps further ahead). h: hip height above the terrain along gravity
+// (m), clamped at 0.
 inline Eigen::Vector2d feedbackOffset(const Eigen::Vector2d& v_measured,
                                       const Eigen::Vector2d& v_desired, double hip_height,
                                       double w_fb, double gravity = kGravity) {

@@ -139,7 +139,7 @@ const MotionResult& MotionPlanner::plan(const MotionInput& input) {
     problem_.trajectory(x_, r.trajectory);
     previous_ = r.trajectory;
   } else {
-    // Keep the previous plan from now on (design.md: a failing solver is not an error). With
+    // Keep the previous plan from now on (a failing solver is not an error). With
     // none, the path regularizer is the plan, and the one kept by the next failure: what was
     // written last stays the motion until a solve succeeds.
     if (have_previous) {

@@ -3,8 +3,9 @@
 //   min_x 1/2 x^T H x + g^T x + f0   s.t.   A_eq x = b_eq,   c(x) >= 0,
 // in one of two variable spaces:
 //  - kCoefficients: the spline coefficients alpha of Eq. 4.5 for the optimized DoFs, with the
-//    junction equalities of Eq. 4.15 (position, velocity and - stride's choice, equations.md -
-//    acceleration) and the ballistic flight equalities as explicit rows (the SLSQP reference);
+//    junction equalities of Eq. 4.15 (position, velocity and - stride's choice,
+//    lib/motion/README.md - acceleration) and the ballistic flight equalities as explicit rows (the
+//    SLSQP reference);
 //  - kKnotStates: each coordinate's position, velocity and acceleration at the segment junctions,
 //    every segment the quintic Hermite interpolant between its two knots. Continuity holds by
 //    construction, so the equalities are parameterized away; across a full flight phase the knot

@@ -1,6 +1,6 @@
 #pragma once
 // Outcome of a dense QP solve (lib/qp). Only kOptimal carries a meaningful solution; the others
-// say why the caller should keep its previous solution (design.md: a failing solver is not an
+// say why the caller should keep its previous solution (a failing solver is not an
 // error, the tool emits an Event and goes on).
 #include <string_view>
 

@@ -5,7 +5,7 @@
 //   scaled by (r, r, 1). bulletHeightfieldOrigin() is the world position of the collision
 //   object that puts node (ix, iy) back at heightfield.geometry().node(ix, iy) and height h.
 // - The data is given through the typed float* constructor: the legacy constructor with
-//   PHY_FLOAT reads the array as btScalar, i.e. as double in this float64 build (design.md).
+//   PHY_FLOAT reads the array as btScalar, i.e. as double in this float64 build.
 // Bullet does not copy the heights: the Heightfield must outlive the shape.
 #include <memory>
 

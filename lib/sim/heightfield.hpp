@@ -5,7 +5,7 @@
 // (ix fastest, as Bullet reads its data and as the wire's grid layers are stored). Each cell is
 // split into two triangles exactly as Bullet's heightfield does without flipQuadEdges: the
 // diagonal joins nodes (ix + 1, iy) and (ix, iy + 1). Heights are float32 because that is what
-// Bullet is given (its typed float* constructor, see design.md's Bullet traps).
+// Bullet is given (its typed float* constructor, see bullet_heightfield.hpp).
 //
 // A vertical edge of the analytic terrain becomes a ramp one resolution wide in the sampled
 // surface, ending at the edge (the node at the edge takes the upper side's height when the

@@ -8,7 +8,7 @@
 // (its inertia is diagonal there); MultiBodyLink::com_T_link says where the URDF link frame sits
 // in that frame, and the state setters/getters below speak URDF frames.
 //
-// Bullet's traps (design.md) handled here: btMultiBody's default 0.04 linear and angular damping
+// Bullet's traps handled here: btMultiBody's default 0.04 linear and angular damping
 // is set to zero; the coordinate-velocity clamp (100 by default) is lifted; sleeping is off; the
 // gyroscopic term stays on. No joint motors are created (Bullet's own URDF importer adds velocity
 // motors that resist torque control; this builder never does), so joint torques act directly.

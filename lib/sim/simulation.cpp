@@ -348,7 +348,7 @@ void Simulation::advance() {
       m.qd(j) = m.mb->jointVelocity(m.joint_map[j]);
     }
     computeJointTorques(command_, m.q, m.qd, m.tau_max, m.tau);
-    // Applied before each single step: Bullet clears them after it (design.md).
+    // Applied before each single step: Bullet clears them after it.
     for (int j = 0; j < nj; ++j)
       body.addJointTorque(m.joint_link[j], m.tau(j) - m.damping(j) * m.qd(j));
     // A push acts as a constant force over the step that holds its time: F = impulse / dt at

@@ -1,8 +1,8 @@
 #pragma once
 // The Bullet world: a btMultiBodyDynamicsWorld with the terrain heightfield, optional boxes and
 // the robot's btMultiBody (multibody_builder.hpp), stepped one Bullet step per call so that
-// the joint torques and forces applied before a step act for exactly that step (design.md's
-// traps: Bullet clears external forces after every internal substep).
+// the joint torques and forces applied before a step act for exactly that step (Bullet clears
+// external forces after every internal substep).
 //
 // Settings a robotics user tunes rather than Bullet's game defaults (1/60 s, 10 iterations):
 // the caller's step (about 1 kHz), 100 solver iterations, the sequential-impulse solver (not

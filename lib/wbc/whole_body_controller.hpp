@@ -1,5 +1,5 @@
 #pragma once
-// The whole-body controller of the thesis' chapter 5 (design.md, "Whole-body control"), after
+// The whole-body controller of the thesis' chapter 5 (lib/wbc/README.md states it), after
 // Bellicoso et al. 2016. Decision variables x = (u̇, λ): generalized accelerations (6 base +
 // n_j joints, in lib/robot's convention u = [b_v_b, b_ω_b, q̇_j]) and the 3D ground forces on
 // the stance feet, in W. Priorities (hierarchical_optimization.hpp):

@@ -270,7 +270,8 @@ TEST(MotionPlanner, WarmStartCutsIterations) {
 
 TEST(MotionPlanner, FailureKeepsThePreviousPlan) {
   // An infeasible tick (d_max < d_min) and a tick out of time both report their status and
-  // return the previous plan unchanged (design.md: a failing solver is not an error).
+  // return the previous plan unchanged (a failing solver is not an error: formats/README.md,
+  // "Conventions").
   const test::GaitSpec gait = test::trot();
   const test::Scenario s = test::makeScenario(gait);
   MotionConfig config = test::configFor(gait);

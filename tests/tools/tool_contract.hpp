@@ -1,5 +1,6 @@
 #pragma once
-// The malformed-input contract every tool shares (design.md): exit 65 and one stderr line
+// The malformed-input contract every tool shares (formats/README.md, "Errors"): exit 65 and one
+// stderr line
 // "<tool>: frame N at byte B: <reason>".
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The robot a controller stage works with. design.md: `RobotModel` travels in the stream (sent
+// The robot a controller stage works with. `RobotModel` travels in the stream (sent
 // once at its start, URDF and config as text), so every tool builds the same model without
 // flags; `--robot FILE [--robot-config FILE]` overrides it. Errors follow the exit codes: a
 // file that can't be read exits 66, a malformed URDF or config 65, both as one line naming

@@ -1,6 +1,6 @@
 #pragma once
 // The shared skeleton of every stride tool (stride_tool): one option table from which --help
-// and --version come, the flags every tool has, the exit codes of design.md, one-line
+// and --version come, the flags every tool has, the exit codes of formats/README.md, one-line
 // diagnostics "<tool>: <message>" on stderr, and the frame loop of the tick protocol:
 //
 //   * read frames from the FILEs given (or stdin), keep the latest frame of every consumed
@@ -48,11 +48,11 @@
 
 namespace stride::tool {
 
-// Exit status (design.md; sysexits.h values). 74 is added for output that can't be written
-// (a full disk, a closed stdout). A reader that stops early (`frames cat --json run.strd |
-// head`, EPIPE) is normal in a pipeline: the tool then exits quietly with 141, the status a
-// shell shows for `cat` killed by SIGPIPE, so `set -o pipefail` treats every tool alike and a
-// cut-off run (simulate) never looks like a completed one (0).
+// Exit status (formats/README.md, "Exit status"; sysexits.h values). 74 is added for output that
+// can't be written (a full disk, a closed stdout). A reader that stops early (`frames cat --json
+// run.strd | head`, EPIPE) is normal in a pipeline: the tool then exits quietly with 141, the
+// status a shell shows for `cat` killed by SIGPIPE, so `set -o pipefail` treats every tool alike
+// and a cut-off run (simulate) never looks like a completed one (0).
 enum ExitCode : int {
   kExitOk = 0,            // end of input
   kExitUsage = 64,        // bad flags or arguments
@@ -107,7 +107,7 @@ class Emitter {
     emit(fb::PayloadTraits<T>::enum_value, payload.Union());
   }
   void emit(fb::Payload type, flatbuffers::Offset<void> payload);
-  // An Event frame: "a solver that fails is not an error" (design.md).
+  // An Event frame: a solver that fails is not an error, the stage says so here and goes on.
   void event(fb::EventLevel level, std::string_view code, std::string_view text);
   // Writes an already built frame as it is (no restamping).
   void forward(const io::Frame& frame);

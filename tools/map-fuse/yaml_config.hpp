@@ -2,7 +2,7 @@
 // Strict reading of a tool's --config YAML into plain config structs (map-fuse, map-score):
 // every key must be known (a misspelt key is an error, not a silently kept default), every
 // value must have the key's type, and the message names the file and the key's full path.
-// An unreadable file exits 66, anything else wrong with it 64 (design.md's exit codes).
+// An unreadable file exits 66, anything else wrong with it 64 (formats/README.md, "Exit status").
 #include <cmath>
 #include <fstream>
 #include <functional>
