@@ -4,7 +4,7 @@
 #   full           map-fuse | map-score | footholds | com-plan | wbc-step
 #   no-terrain     footholds --no-terrain        (footholds without perception, chapter 3)
 #   torso          com-plan --mode torso         (torso control instead of the optimization, 4.1)
-#   no-kinematic   com-plan --kinematic none     (without the constraints of Eq. 4.22, 4.3)
+#   no-kinematic   com-plan --kinematic none     (without the constraints of Eq. 4.22, section 4.3)
 #   plane-normal   wbc-step --friction-normal plane (friction cones on the plane normal, ch. 5)
 # Every other option goes to sweep.sh (--scenarios, --seeds, --seed-list, --duration, --jobs,
 # --sshloginfile, --build, --hold, --dry-run, --timing); --out defaults to ablations-out.

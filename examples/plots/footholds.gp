@@ -1,4 +1,4 @@
-# Foothold evolution, LIP (Eq. 3.1-3.3) against terrain-adapted (optimized, Eq. 3.7) per leg
+# Foothold evolution, LIP (Eq. 3.1, Eq. 3.2, Eq. 3.3) against terrain-adapted (optimized, Eq. 3.7) per leg
 # (thesis Fig. 6.3), from `frames csv --type Footholds` with the columns stamp, seq, then per
 # leg lip.x, lip.z, optimized.x, optimized.z (plot-record.sh writes it).
 # gnuplot -e "data='footholds.csv'; out='footholds.png'; legs='LF RF LH RH'" footholds.gp

@@ -494,7 +494,7 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
     }
   }
 
-  // The executed motion's ZMP (Eq. 4.19-4.20), evaluated half a difference window later: the
+  // The executed motion's ZMP (Eq. 4.19, Eq. 4.20), evaluated half a difference window later: the
   // support plane is the least-squares plane through every leg's latest contact point (Eq. 4.2)
   // through the centroid of the feet in contact, their polygon the support.
   ts.zmp.setConstant(kNaN);

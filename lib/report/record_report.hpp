@@ -1,8 +1,8 @@
 #pragma once
 // The evaluation of one recorded run (a `simulate --record` file): did the robot fall, did it
 // reach the goal, how well it tracked the commanded velocity, how far the ZMP of the executed
-// motion (Eq. 4.19-4.20) and the centre of pressure stayed inside the support polygon, how many
-// accepted plans had a ZMP outside theirs, the hip-to-foot distances against the limits of
+// motion (Eq. 4.19, Eq. 4.20) and the centre of pressure stayed inside the support polygon, how
+// many accepted plans had a ZMP outside theirs, the hip-to-foot distances against the limits of
 // Eq. 4.22, how fast the feet's contact points slid, and (records made with --timing) the
 // per-stage compute time. README.md defines every number precisely; frames(1) `report` prints them.
 //

@@ -28,7 +28,7 @@ struct NormalLayers {
 Vector3 terrainNormalAt(const NormalLayers& layers, const Position& p);
 
 // Normal of the least-squares plane z = a x + b y + d through the columns of `points`
-// (Eq. 4.1–4.2: π̂ = F⁺ψ), n = (−a, −b, 1)/‖·‖. False (normal untouched) with fewer than three
+// (Eq. 4.1, Eq. 4.2: π̂ = F⁺ψ), n = (−a, −b, 1)/‖·‖. False (normal untouched) with fewer than three
 // points or when their (x, y) are collinear.
 bool planeNormal(const Eigen::Ref<const Matrix3X>& points, Vector3& normal);
 

@@ -199,7 +199,7 @@ void WholeBodyController::updateContacts(const WbcInput& in) {
     }
     was_late_[k] = mode == ContactMode::kLateTouchdown ? 1 : 0;
   }
-  // The plane through the feet's most recent stance positions (Eq. 4.1–4.2); kept when the
+  // The plane through the feet's most recent stance positions (Eq. 4.1, Eq. 4.2); kept when the
   // feet are collinear.
   Vector3 n;
   if (wbc::planeNormal(last_stance_position_, n)) plane_normal_ = n;

@@ -276,7 +276,7 @@ TEST_F(UnsafeStrip, FootWithinCriticalDistanceStepsBeyondTheEdge) {
 }
 
 TEST_F(UnsafeStrip, FootBeyondCriticalDistanceIsPulledBackByTheGaussian) {
-  // Foot 0.3 m before the strip, r_Des 5 cm into it: Eq. 3.4-3.5 with r_hat = +x:
+  // Foot 0.3 m before the strip, r_Des 5 cm into it: Eq. 3.4, Eq. 3.5 with r_hat = +x:
   // r_Corr = r_Des - w exp(-0.05^2 / (2 sigma^2)) e_x; the QP then keeps it the margin before.
   const TerrainMap view = map_.view();
   FootholdParams params;

@@ -1,8 +1,8 @@
-// The foothold QP (Eq. 3.7-3.9) against an independent solution: with diagonal weights each
-// leg's problem is min of a separable quadratic over its reach polygon, whose minimizer is the
-// unconstrained weighted mean if inside, else the best point of the polygon's edges (closed
-// form per edge); half-planes are checked by feasibility and optimality against sampled
-// feasible points.
+// The foothold QP (Eq. 3.7, Eq. 3.8, Eq. 3.9) against an independent solution: with diagonal
+// weights each leg's problem is min of a separable quadratic over its reach polygon, whose
+// minimizer is the unconstrained weighted mean if inside, else the best point of the polygon's
+// edges (closed form per edge); half-planes are checked by feasibility and optimality against
+// sampled feasible points.
 #include "stride/foothold/foothold_qp.hpp"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // map-score end to end on analytic maps: a 15 cm step's edge cells score below the threshold
-// while flat cells score exactly 1 (Eq. 2.1, 2.2), the score is the closed form of Eq. 2.1 on
+// while flat cells score exactly 1 (Eq. 2.1, Eq. 2.2), the score is the closed form of Eq. 2.1 on
 // hand-set measures, the uncertainty is upper − lower bound, and the sub-map is the map's own
 // cells around the robot (compared through the wire-convention LayerView).
 #include <cmath>

@@ -1,7 +1,7 @@
-// ZYX Euler kinematics and the angular-momentum rate (Eq. 4.20, 4.24, 4.28) against independent
-// references: Eigen's AngleAxis composition, finite differences of R, of R(t) along a path (the
-// angular velocity) and of L(t) = R I R^T omega (the momentum rate), and finite differences of
-// every analytic Jacobian.
+// ZYX Euler kinematics and the angular-momentum rate (Eq. 4.20, Eq. 4.24, Eq. 4.28) against
+// independent references: Eigen's AngleAxis composition, finite differences of R, of R(t) along a
+// path (the angular velocity) and of L(t) = R I R^T omega (the momentum rate), and finite
+// differences of every analytic Jacobian.
 #include <gtest/gtest.h>
 
 #include <random>

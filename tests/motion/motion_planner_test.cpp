@@ -70,8 +70,8 @@ double minEdgeDistance(const std::vector<Vector3>& poly, const Vector3& p) {
 }
 
 TEST(MotionPlanner, StaticWalkZmpStaysInsideEverySupportPolygonDensely) {
-  // Static walk on flat ground: the ZMP of the plan (Eq. 4.19-4.20, evaluated at 1 ms steps, not
-  // only at the constraint samples) stays inside each phase's polygon by the configured margin.
+  // Static walk on flat ground: the ZMP of the plan (Eq. 4.19, Eq. 4.20, evaluated at 1 ms steps,
+  // not only at the constraint samples) stays inside each phase's polygon by the configured margin.
   const test::GaitSpec gait = test::staticWalk();
   const test::Scenario s = test::makeScenario(gait);
   MotionConfig config = test::configFor(gait);

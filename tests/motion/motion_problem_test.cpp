@@ -1,9 +1,9 @@
 // The transcription of 4.2-4.3 against independent references: every inequality's analytic
-// Jacobian (ZMP, kinematic, box, regularizer, slack rows; Eq. 4.21, 4.26-4.28 chained to the
-// variables) against central finite differences in both variable spaces; the assembled quadratic
-// cost against a direct evaluation of each term on the trajectory (quadrature for Eq. 4.9); the
-// knot-state elimination against the explicit junction and flight equalities; the ZMP row of a
-// robot at rest against the distance to the polygon edge.
+// Jacobian (ZMP, kinematic, box, regularizer, slack rows; Eq. 4.21, Eq. 4.26, Eq. 4.27, Eq. 4.28
+// chained to the variables) against central finite differences in both variable spaces; the
+// assembled quadratic cost against a direct evaluation of each term on the trajectory (quadrature
+// for Eq. 4.9); the knot-state elimination against the explicit junction and flight equalities; the
+// ZMP row of a robot at rest against the distance to the polygon edge.
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,7 +1,7 @@
-// Quintic spline primitives (Eq. 4.3-4.6, 4.9) against independent references: finite
-// differences of the basis, Gauss-Legendre quadrature of the squared acceleration, boundary
-// conditions of the Hermite interpolant, the wire layout of formats/frame.fbs, and dropBefore's
-// re-expansion against evaluating the original spline.
+// Quintic spline primitives (Eq. 4.3, Eq. 4.4, Eq. 4.5, Eq. 4.6, Eq. 4.9) against independent
+// references: finite differences of the basis, Gauss-Legendre quadrature of the squared
+// acceleration, boundary conditions of the Hermite interpolant, the wire layout of
+// formats/frame.fbs, and dropBefore's re-expansion against evaluating the original spline.
 #include <gtest/gtest.h>
 
 #include <cmath>

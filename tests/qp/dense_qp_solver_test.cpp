@@ -157,7 +157,7 @@ TEST(DenseQpSolver, EqualitiesClosedForm) {
 }
 
 TEST(DenseQpSolver, FootholdQpOfEq37) {
-  // The foothold QP (Eq. 3.7–3.9) for four legs: costs W_corr‖ξ_i − p_corr‖² and
+  // The foothold QP (Eq. 3.7, Eq. 3.8, Eq. 3.9) for four legs: costs W_corr‖ξ_i − p_corr‖² and
   // W_prev‖ξ_i − p_prev‖² give the per-leg target t_i = (w_c p_corr + w_p p_prev)/(w_c + w_p);
   // each leg's reach polygon (hexagon of inradius ρ around its hip) either contains t_i (then
   // ξ_i = t_i) or t_i lies straight beyond one edge's midpoint (then ξ_i is that midpoint).

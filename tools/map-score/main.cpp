@@ -1,7 +1,7 @@
 // map-score: the map processing of thesis 2.1. Reads ElevationMap (the latest one) and
 // RobotState; on the tick a new map arrived, fills its holes, computes normals, slope,
-// curvature, roughness, uncertainty and the foothold scores (Eq. 2.1, 2.2) on the sub-map around
-// the robot and writes that map in place of the incoming one. `--png` draws layers of it.
+// curvature, roughness, uncertainty and the foothold scores (Eq. 2.1, Eq. 2.2) on the sub-map
+// around the robot and writes that map in place of the incoming one. `--png` draws layers of it.
 #include <chrono>
 #include <cmath>
 #include <limits>

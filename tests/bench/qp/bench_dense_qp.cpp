@@ -26,9 +26,10 @@ namespace {
 
 using testing::RandomQp;
 
-// Eq. 3.7–3.9 for four legs: weights on the corrected and previous footholds, a hexagonal reach
-// polygon around each projected hip; two of the four corrected footholds lie outside their
-// polygon, so two constraints are active, as when the terrain pushes footholds outwards.
+// Eq. 3.7, Eq. 3.8, Eq. 3.9 for four legs: weights on the corrected and previous footholds, a
+// hexagonal reach polygon around each projected hip; two of the four corrected footholds lie
+// outside their polygon, so two constraints are active, as when the terrain pushes footholds
+// outwards.
 RandomQp footholdQp() {
   constexpr int kLegs = 4, kEdges = 6;
   const double w_corr = 1.0, w_prev = 0.1, reach = 0.15;
