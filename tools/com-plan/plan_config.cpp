@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "map-fuse/yaml_config.hpp"  // the strict YAML reader the tools share
+#include "common/config_file.hpp"
 
 namespace stride::complan {
 
@@ -50,7 +50,7 @@ void unit(YamlSection& s, const std::string& key, double& value) {
 
 void readConfig(const std::string& path, PlanSettings& settings) {
   motion::MotionConfig& c = settings.motion;
-  YamlSection root = YamlSection::load(path);
+  YamlSection root = tool::loadConfig(path);
 
   YamlSection horizon = root.section("horizon");
   positive(horizon, "max_segment_duration", c.max_segment_duration);

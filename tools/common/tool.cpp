@@ -7,6 +7,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "stride/common/config_error.hpp"
 #include "stride/io/error.hpp"
 
 namespace stride::tool {
@@ -211,6 +212,9 @@ int Tool::run(int argc, char** argv) {
   } catch (const ToolError& e) {
     diagnostic(name_, e.what());
     return e.exitCode();
+  } catch (const ConfigError& e) {
+    diagnostic(name_, e.what());
+    return kExitUsage;
   } catch (const io::FormatError& e) {
     diagnostic(name_, e.what());
     return kExitDataError;

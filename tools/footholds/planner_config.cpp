@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "map-fuse/yaml_config.hpp"  // the strict YAML reader the tools share
+#include "common/config_file.hpp"
 #include "stride/gait/gait_scheduler.hpp"
 
 namespace stride::footholds {
@@ -15,7 +15,7 @@ constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 void readConfig(const std::string& path, ToolConfig& config) {
-  tool::YamlSection root = tool::YamlSection::load(path);
+  tool::YamlSection root = tool::loadConfig(path);
   root.read("horizon", config.planner.horizon);
   if (!(config.planner.horizon > 0.0 && config.planner.horizon <= gait::kMaxHorizon))
     root.fail("horizon", "must be > 0 and <= 4 s (gait::kMaxHorizon)");

@@ -1,11 +1,11 @@
 #include "map-fuse/fuse_config.hpp"
 
-#include "map-fuse/yaml_config.hpp"
+#include "common/config_file.hpp"
 
 namespace stride::mapfuse {
 
 void readConfig(const std::string& path, FuseSettings& settings) {
-  tool::YamlSection root = tool::YamlSection::load(path);
+  tool::YamlSection root = tool::loadConfig(path);
 
   tool::YamlSection f = root.section("fusion");
   map::FusionConfig& fc = settings.fusion;

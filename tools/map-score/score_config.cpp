@@ -1,11 +1,11 @@
 #include "map-score/score_config.hpp"
 
-#include "map-fuse/yaml_config.hpp"  // the strict YAML reader both map tools share
+#include "common/config_file.hpp"
 
 namespace stride::mapscore {
 
 void readConfig(const std::string& path, map::ProcessingConfig& config) {
-  tool::YamlSection root = tool::YamlSection::load(path);
+  tool::YamlSection root = tool::loadConfig(path);
   root.read("submap_length_x", config.submap_length_x);
   root.read("submap_length_y", config.submap_length_y);
   root.read("normal_radius", config.normal_radius);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "map-fuse/yaml_config.hpp"
+#include "common/config_file.hpp"
 
 namespace stride::wbcstep {
 namespace {
@@ -32,7 +32,7 @@ bool finiteAtLeast(double v, double min) {
 }  // namespace
 
 void readConfig(const std::string& path, wbc::WbcConfig& c, bool& mu_given) {
-  YamlSection root = YamlSection::load(path);
+  YamlSection root = tool::loadConfig(path);
   readTask(root, "torso_linear", c.torso_linear, &c.torso_linear_kp, &c.torso_linear_kd);
   readTask(root, "torso_angular", c.torso_angular, &c.torso_angular_kp, &c.torso_angular_kd);
   readTask(root, "swing_foot", c.swing_foot, &c.swing_kp, &c.swing_kd);

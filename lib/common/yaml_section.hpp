@@ -1,50 +1,49 @@
 #pragma once
-// Strict reading of a tool's --config YAML into plain config structs (map-fuse, map-score):
+// Strict reading of a YAML configuration into plain config structs, for lib/ and tools/ alike:
 // every key must be known (a misspelt key is an error, not a silently kept default), every
-// value must have the key's type, and the message names the file and the key's full path.
-// An unreadable file exits 66, anything else wrong with it 64 (formats/README.md, "Exit status").
+// value must have the key's type, and the message names the document and the key's full path:
+// "<label>: <key.path>: <why>". yaml-cpp parses; this adds what it leaves to the caller (the
+// unknown-key check, finite numbers, the key path). Header-only, so it needs yaml-cpp on the
+// include and link line of whoever includes it (libstride links it privately).
+//
+// No I/O: the caller reads the text (tools/common/config_file.hpp for a tool's --config).
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <set>
-#include <sstream>
 #include <string>
-#include <vector>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
-#include "common/tool.hpp"
+#include "stride/common/config_error.hpp"
 #include "stride/common/types.hpp"
 
-namespace stride::tool {
+namespace stride {
 
 class YamlSection {
  public:
-  // The top level of a file; throws ToolError(66) when it can't be read, UsageError on invalid
-  // YAML or a top level that is not a mapping. An empty file is an empty mapping.
-  static YamlSection load(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw ToolError(kExitNoInput, "cannot read config " + path);
-    std::stringstream text;
-    text << in.rdbuf();
+  // The top level of a document. `label` names it in every message (a tool's "config FILE").
+  // Throws ConfigError on invalid YAML or a top level that is not a mapping; an empty document
+  // is an empty mapping.
+  static YamlSection parse(const std::string& text, const std::string& label) {
     YAML::Node root;
     try {
-      root = YAML::Load(text.str());
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-      throw UsageError("config " + path + ": invalid YAML at line " +
-                       std::to_string(e.mark.line + 1) + ": " + e.msg);
+      throw ConfigError(label + ": invalid YAML at line " + std::to_string(e.mark.line + 1) + ": " +
+                        e.msg);
     }
     if (!root.IsNull() && !root.IsMap()) {
-      throw UsageError("config " + path + ": the top level must be a mapping of keys");
+      throw ConfigError(label + ": the top level must be a mapping of keys");
     }
-    return YamlSection(root, "", path);
+    return YamlSection(root, "", label);
   }
 
   // An optional nested mapping `key:`; an absent key gives an empty section.
   YamlSection section(const std::string& key) {
     const YAML::Node n = take(key);
     if (n && !n.IsNull() && !n.IsMap()) fail(key, "expected a mapping of keys");
-    return YamlSection(n, path(key), file_);
+    return YamlSection(n, path(key), label_);
   }
 
   // Reads `key` into value when present (value keeps its default otherwise).
@@ -77,7 +76,7 @@ class YamlSection {
     if (!value.allFinite()) fail(key, "expected [x, y, z] of finite numbers");
   }
 
-  // Throws UsageError naming the first key that no read() or section() asked for.
+  // Throws ConfigError naming the first key that no read() or section() asked for.
   void finish() const {
     if (!node_ || node_.IsNull()) return;
     for (const auto& kv : node_) {
@@ -86,14 +85,14 @@ class YamlSection {
     }
   }
 
-  // For values that parse but are out of range: "config FILE: key: why".
+  // For values that parse but are out of range: "<label>: key: why".
   [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-    throw UsageError("config " + file_ + ": " + path(key) + ": " + why);
+    throw ConfigError(label_ + ": " + path(key) + ": " + why);
   }
 
  private:
-  YamlSection(YAML::Node node, std::string prefix, std::string file)
-      : node_(std::move(node)), prefix_(std::move(prefix)), file_(std::move(file)) {}
+  YamlSection(YAML::Node node, std::string prefix, std::string label)
+      : node_(std::move(node)), prefix_(std::move(prefix)), label_(std::move(label)) {}
 
   std::string path(const std::string& key) const {
     return prefix_.empty() ? key : prefix_ + "." + key;
@@ -118,8 +117,8 @@ class YamlSection {
 
   YAML::Node node_;
   std::string prefix_;
-  std::string file_;
+  std::string label_;
   std::set<std::string> seen_;
 };
 
-}  // namespace stride::tool
+}  // namespace stride
