@@ -15,10 +15,7 @@ namespace stride::complan {
 
 namespace {
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 Vector3 vec(const fb::Vec3& v) {
   return Vector3(v.x(), v.y(), v.z());

@@ -12,6 +12,11 @@
 
 namespace stride::tool {
 
+void malformed(const io::Frame& frame, const std::string& why) {
+  throw ToolError(kExitDataError, "frame " + std::to_string(frame.index()) + " at byte " +
+                                      std::to_string(frame.offset()) + ": " + why);
+}
+
 void diagnostic(std::string_view tool, std::string_view message) {
   std::string line;
   line.reserve(tool.size() + message.size() + 3);

@@ -80,6 +80,10 @@ class UsageError : public ToolError {
   explicit UsageError(const std::string& message) : ToolError(kExitUsage, message) {}
 };
 
+// Malformed input in a frame that passed the reader's checks but not the stage's: ToolError(65)
+// with "frame N at byte B: why", the form every reader error has.
+[[noreturn]] void malformed(const io::Frame& frame, const std::string& why);
+
 inline constexpr std::size_t kPayloadSlots = static_cast<std::size_t>(fb::Payload::MAX) + 1;
 
 // The flags every tool has.

@@ -12,10 +12,7 @@ namespace stride::footholds {
 
 namespace {
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 fb::Vec3 vec3(const Vector3& v) {
   return fb::Vec3(v.x(), v.y(), v.z());

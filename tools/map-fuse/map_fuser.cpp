@@ -21,10 +21,7 @@ std::string number(double v) {
   return s;
 }
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 // The ElevationMap slot of a stamp at the set rate; the small offset keeps stamps that are
 // multiples of the period (0.15 · 20 = 2.9999999999999996) in their own slot.

@@ -20,10 +20,7 @@ std::string number(double v) {
   return s;
 }
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 bool isProcessedLayer(std::string_view name) {
   return std::find(std::begin(map::kProcessedLayerNames), std::end(map::kProcessedLayerNames),

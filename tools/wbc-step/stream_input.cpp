@@ -19,10 +19,7 @@ namespace {
 constexpr double kDefaultPeriod = 1.0 / 400.0;  // simulate's default control rate
 constexpr double kMaxPeriod = 0.1;              // a longer gap is a restart, not a period
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 template <class V>
 unsigned sizeOf(const V* v) {
