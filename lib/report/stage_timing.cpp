@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "stride/common/sample_statistics.hpp"
+
 namespace stride::report {
 
 void StageTiming::add(std::string_view source, std::uint64_t seq, double compute_time) {
@@ -27,8 +29,7 @@ std::map<std::string, StageTime> StageTiming::summary() const {
     std::sort(t.begin(), t.end());
     StageTime st;
     st.ticks = t.size();
-    const std::size_t n = t.size();
-    st.median_ms = 1e3 * (n % 2 == 1 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]));
+    st.median_ms = 1e3 * median(t);
     st.max_ms = 1e3 * t.back();
     for (double s : t) st.total_s += s;
     out.emplace(source, st);

@@ -1,1 +1,2 @@
-stride_add_gtest(NAME stride_test_common SOURCES yaml_section_test.cpp LIBS yaml-cpp)
+stride_add_gtest(NAME stride_test_common SOURCES sample_statistics_test.cpp yaml_section_test.cpp
+  LIBS yaml-cpp)

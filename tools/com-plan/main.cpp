@@ -4,10 +4,8 @@
 // warm-started from its previous plan, and writes a MotionPlan before forwarding the state.
 // --mode torso plans by torso control alone (4.1), the thesis' baseline. A failed solve keeps
 // the previous plan (from the tick on) and says so in an Event.
-#include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -16,7 +14,9 @@
 #include "com-plan/plan_config.hpp"
 #include "com-plan/plan_input.hpp"
 #include "common/robot_source.hpp"
+#include "common/stopwatch.hpp"
 #include "common/tool.hpp"
+#include "stride/common/sample_statistics.hpp"
 #include "stride/motion/motion_planner.hpp"
 
 namespace {
@@ -33,12 +33,6 @@ struct Flags {
   std::string config;
   bool stats = false;
 };
-
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 const char* statusName(motion::SolveStatus s) {
   switch (s) {
@@ -64,15 +58,6 @@ struct Stats {
   int optimal = 0;
   int kept = 0;
   std::vector<double> wall_ms, cpu_ms, iterations;
-  static double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  }
-  static double max(const std::vector<double>& v) {
-    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-  }
 };
 
 }  // namespace
@@ -186,12 +171,9 @@ int main(int argc, char** argv) {
     if (tick.seq() % period != 0 || schedule == nullptr) return;
 
     builder->build(tick.state(), *schedule, footholds, tick.latest<fb::VelocityCommand>(), input);
-    const auto wall_start = std::chrono::steady_clock::now();
-    const double cpu_start = cpuSeconds();
+    const tool::Stopwatch stopwatch;
     const motion::MotionResult& r = planner->plan(input);
-    const double cpu = cpuSeconds() - cpu_start;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const auto [wall, cpu] = stopwatch.elapsed();
 
     ++stats.plans;
     stats.wall_ms.push_back(1e3 * wall);
@@ -224,9 +206,8 @@ int main(int argc, char** argv) {
     std::snprintf(line, sizeof line,
                   "iterations median %.1f max %.0f; plan time wall median %.3f max %.3f ms, CPU "
                   "median %.3f max %.3f ms",
-                  Stats::median(stats.iterations), Stats::max(stats.iterations),
-                  Stats::median(stats.wall_ms), Stats::max(stats.wall_ms),
-                  Stats::median(stats.cpu_ms), Stats::max(stats.cpu_ms));
+                  median(stats.iterations), maximum(stats.iterations), median(stats.wall_ms),
+                  maximum(stats.wall_ms), median(stats.cpu_ms), maximum(stats.cpu_ms));
     tool::diagnostic(t.name(), line);
   });
   return t.run(argc, argv);

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "stride/common/sample_statistics.hpp"
+
 namespace stride::footholds {
 
 void RunStats::add(const foothold::FootholdResult& r, double seconds) {
@@ -27,10 +29,9 @@ std::string timeLine(const char* what, std::vector<double> us) {
   std::sort(us.begin(), us.end());
   const double mean = std::accumulate(us.begin(), us.end(), 0.0) / static_cast<double>(us.size());
   const std::size_t n = us.size();
-  const double median = n % 2 == 1 ? us[n / 2] : 0.5 * (us[n / 2 - 1] + us[n / 2]);
   std::snprintf(line, sizeof line,
                 "%s: %zu ticks, mean %.1f us, min %.1f us, median %.1f us, max %.1f us", what, n,
-                mean, us.front(), median, us.back());
+                mean, us.front(), stride::median(us), us.back());
   return line;
 }
 

@@ -6,10 +6,7 @@
 // JointCommand with the state's seq before forwarding the state. Without a MotionPlan and a
 // ContactSchedule it stands: every leg in stance, the base held at its first pose. A failed
 // solve is an Event and a safe command, never NaN.
-#include <time.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -17,7 +14,9 @@
 #include <vector>
 
 #include "common/robot_source.hpp"
+#include "common/stopwatch.hpp"
 #include "common/tool.hpp"
+#include "stride/common/sample_statistics.hpp"
 #include "stride/wbc/whole_body_controller.hpp"
 #include "wbc-step/stream_input.hpp"
 #include "wbc-step/wbc_config.hpp"
@@ -32,12 +31,6 @@ struct Flags {
   bool stats = false;
 };
 
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // What --stats prints at the end of input.
 struct Stats {
   std::uint64_t ticks = 0;
@@ -45,11 +38,6 @@ struct Stats {
   std::uint64_t planned = 0;               // ticks with a MotionPlan reference
   std::vector<double> wall_us, cpu_us;
   std::vector<int> qp_variables, qp_inequalities;  // per HO level, of the last tick
-  static double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-  }
 };
 
 }  // namespace
@@ -141,13 +129,10 @@ int main(int argc, char** argv) {
     }
     stream->checkState(tick.state());
 
-    const auto wall_start = std::chrono::steady_clock::now();
-    const double cpu_start = cpuSeconds();
+    const tool::Stopwatch stopwatch;
     stream->build(tick, *input);
     const wbc::WbcOutput& r = controller->step(*input);
-    const double cpu = cpuSeconds() - cpu_start;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const auto [wall, cpu] = stopwatch.elapsed();
 
     out.emit(wbcstep::buildJointCommand(out.fbb(), r));
     // One Event when the status changes (not one per tick of a long failure).
@@ -205,9 +190,9 @@ int main(int argc, char** argv) {
     std::snprintf(line, sizeof line,
                   "control time per tick: wall median %.1f p99 %.1f max %.1f us, CPU median %.1f "
                   "p99 %.1f max %.1f us",
-                  Stats::quantile(stats.wall_us, 0.5), Stats::quantile(stats.wall_us, 0.99),
-                  Stats::quantile(stats.wall_us, 1.0), Stats::quantile(stats.cpu_us, 0.5),
-                  Stats::quantile(stats.cpu_us, 0.99), Stats::quantile(stats.cpu_us, 1.0));
+                  nearestRankQuantile(stats.wall_us, 0.5), nearestRankQuantile(stats.wall_us, 0.99),
+                  nearestRankQuantile(stats.wall_us, 1.0), nearestRankQuantile(stats.cpu_us, 0.5),
+                  nearestRankQuantile(stats.cpu_us, 0.99), nearestRankQuantile(stats.cpu_us, 1.0));
     tool::diagnostic(t.name(), line);
   });
   return t.run(argc, argv);
