@@ -6,24 +6,6 @@ namespace stride::motion {
 
 namespace {
 
-Matrix3 rotZ(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Matrix3 R;
-  R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-Matrix3 rotY(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Matrix3 R;
-  R << c, 0, s, 0, 1, 0, -s, 0, c;
-  return R;
-}
-Matrix3 rotX(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Matrix3 R;
-  R << 1, 0, 0, 0, c, -s, 0, s, c;
-  return R;
-}
 // Derivatives of the elementary rotations with respect to their angle.
 Matrix3 rotZd(double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -46,12 +28,8 @@ Matrix3 rotXd(double a) {
 
 }  // namespace
 
-Matrix3 rotationZyx(const Vector3& euler) {
-  return rotZ(euler(0)) * rotY(euler(1)) * rotX(euler(2));
-}
-
 std::array<Matrix3, 3> rotationZyxDerivatives(const Vector3& euler) {
-  const Matrix3 Rz = rotZ(euler(0)), Ry = rotY(euler(1)), Rx = rotX(euler(2));
+  const Matrix3 Rz = rotationZ(euler(0)), Ry = rotationY(euler(1)), Rx = rotationX(euler(2));
   return {rotZd(euler(0)) * Ry * Rx, Rz * rotYd(euler(1)) * Rx, Rz * Ry * rotXd(euler(2))};
 }
 

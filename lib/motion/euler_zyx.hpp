@@ -7,12 +7,13 @@
 // lib/motion/README.md ("Derivations").
 #include <array>
 
+#include "stride/common/euler_zyx.hpp"
 #include "stride/common/types.hpp"
 
 namespace stride::motion {
 
-// R = Rz(psi) Ry(theta) Rx(phi), euler = (psi, theta, phi).
-Matrix3 rotationZyx(const Vector3& euler);
+// R = Rz(psi) Ry(theta) Rx(phi), euler = (psi, theta, phi) (lib/common/euler_zyx.hpp).
+using stride::rotationZyx;
 // dR/dpsi, dR/dtheta, dR/dphi (the matrices of Eq. 4.28).
 std::array<Matrix3, 3> rotationZyxDerivatives(const Vector3& euler);
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "stride/common/euler_zyx.hpp"
+#include "stride/io/eigen_view.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/torso_control.hpp"
 #include "stride/motion/zmp_constraint.hpp"
@@ -141,7 +143,7 @@ void compositeInertia(const robot::RobotModel& model, double& mass, Matrix3& I_b
 }
 
 Vector3 vec(const fb::Vec3* v) {
-  return v == nullptr ? Vector3::Zero() : Vector3(v->x(), v->y(), v->z());
+  return v == nullptr ? Vector3::Zero() : io::toEigen(*v);
 }
 
 }  // namespace
@@ -339,9 +341,10 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
   ts.seq = f.seq();
   ts.base = base;
   // w_R_b = Rz(yaw) Ry(pitch) Rx(roll) (Eq. 4.24).
-  ts.yaw = std::atan2(w_R_b(1, 0), w_R_b(0, 0));
-  ts.pitch = std::asin(std::clamp(-w_R_b(2, 0), -1.0, 1.0));
-  ts.roll = std::atan2(w_R_b(2, 1), w_R_b(2, 2));
+  const Vector3 euler = eulerZyx(w_R_b);
+  ts.yaw = euler(0);
+  ts.pitch = euler(1);
+  ts.roll = euler(2);
   const Vector3 w_v = s.base_twist() ? vec(&s.base_twist()->linear()) : Vector3::Zero();
   const Vector3 w_omega = s.base_twist() ? vec(&s.base_twist()->angular()) : Vector3::Zero();
   // The heading frame: yaw only (VelocityCommand's frame).

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "stride/io/eigen_view.hpp"
 #include "stride/io/json_writer.hpp"
 #include "stride/io/number_format.hpp"
 #include "stride/io/schema.hpp"
@@ -118,10 +119,6 @@ Isometry3 at(const Vector3& p) {
   T.translation() = p;
   return T;
 }
-Vector3 vec(const fb::Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 // One SceneEntity in the world frame; body() appends its primitive arrays (",\"lines\":[...]").
 template <class Body>
 std::string sceneUpdate(std::uint64_t t, const std::string& id, const std::string& frame_id,
@@ -277,11 +274,11 @@ void FoxgloveExport::add(const io::Frame& f) {
                           for (const fb::LegFoothold* leg : *fh.legs()) {
                             if (!leg->optimized() || !leg->nominal()) continue;
                             comma(spheres);
-                            sphere(spheres, at(vec(*leg->optimized())), 0.04, kFoothold);
+                            sphere(spheres, at(io::toEigen(*leg->optimized())), 0.04, kFoothold);
                             comma(spheres);
-                            sphere(spheres, at(vec(*leg->nominal())), 0.025, kNominal);
-                            corrections.push_back(vec(*leg->nominal()));
-                            corrections.push_back(vec(*leg->optimized()));
+                            sphere(spheres, at(io::toEigen(*leg->nominal())), 0.025, kNominal);
+                            corrections.push_back(io::toEigen(*leg->nominal()));
+                            corrections.push_back(io::toEigen(*leg->optimized()));
                           }
                           if (!corrections.empty()) line(lines, 2, corrections, 0.005, kNominal);
                         }));
@@ -323,7 +320,7 @@ void FoxgloveExport::add(const io::Frame& f) {
                         [&](std::string&, std::string& spheres, std::string&, std::string& lines) {
                           if (!s || !s->vertices()) return;
                           std::vector<Vector3> vs;
-                          for (const fb::Vec3* v : *s->vertices()) vs.push_back(vec(*v));
+                          for (const fb::Vec3* v : *s->vertices()) vs.push_back(io::toEigen(*v));
                           if (vs.size() == 1) {
                             sphere(spheres, at(vs[0]), 0.03, kSupport);
                           } else if (!vs.empty()) {

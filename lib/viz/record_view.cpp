@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 
+#include "stride/io/eigen_view.hpp"
 #include "stride/io/json_writer.hpp"
 #include "stride/io/number_format.hpp"
 #include "stride/viz/scene.hpp"
@@ -40,10 +41,6 @@ void floats(std::string& o, const std::vector<float>& v) {
   appendBase64(o, v.data(), v.size() * sizeof(float));
   o += '"';
 }
-Vector3 vec(const fb::Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 // Keeps a frame of a kind when it is at least `period` after the last one kept.
 struct Decimator {
   double period;
@@ -177,8 +174,8 @@ struct RecordView::Impl {
         if (!fh.legs() || !d_footholds.keep(t)) break;
         std::vector<Vector3> optimized, nominal;
         for (const fb::LegFoothold* leg : *fh.legs()) {
-          if (leg->optimized()) optimized.push_back(vec(*leg->optimized()));
-          if (leg->nominal()) nominal.push_back(vec(*leg->nominal()));
+          if (leg->optimized()) optimized.push_back(io::toEigen(*leg->optimized()));
+          if (leg->nominal()) nominal.push_back(io::toEigen(*leg->nominal()));
         }
         std::string body = ",\"optimized\":";
         flat(body, optimized);
@@ -218,7 +215,7 @@ struct RecordView::Impl {
         if (!d_support.keep(t)) break;
         std::vector<Vector3> vs;
         if (const fb::SupportPolygon* s = supportAt(cs.support(), t); s && s->vertices())
-          for (const fb::Vec3* v : *s->vertices()) vs.push_back(vec(*v));
+          for (const fb::Vec3* v : *s->vertices()) vs.push_back(io::toEigen(*v));
         std::string body = ",\"v\":";
         flat(body, vs);
         item(support, t, body);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "stride/gait/gait_scheduler.hpp"
+#include "stride/io/eigen_view.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/storage_reuse.hpp"
 #include "stride/robot/composite_inertia.hpp"
@@ -16,10 +17,6 @@ namespace stride::complan {
 namespace {
 
 using tool::malformed;
-
-Vector3 vec(const fb::Vec3& v) {
-  return Vector3(v.x(), v.y(), v.z());
-}
 
 // A leg's stance index at time t (lib/gait's ContactSchedule::stance): 0 the stance it is in at
 // the schedule's time, m >= 1 the stance after its m-th touch-down from then.
@@ -34,13 +31,6 @@ int stanceIndex(const fb::LegSchedule& leg, double t) {
 }
 
 }  // namespace
-
-Vector3 eulerZyx(const Matrix3& R) {
-  // R = Rz(psi) Ry(theta) Rx(phi): R(2, 0) = -sin(theta), R(1, 0) / R(0, 0) = tan(psi),
-  // R(2, 1) / R(2, 2) = tan(phi).
-  const double theta = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return Vector3(std::atan2(R(1, 0), R(0, 0)), theta, std::atan2(R(2, 1), R(2, 2)));
-}
 
 RobotGeometry robotGeometry(const robot::RobotModel& model) {
   RobotGeometry g;
@@ -171,7 +161,7 @@ void PlanInputBuilder::checkFootholds(const io::Frame& f) const {
 
 void PlanInputBuilder::measure(const fb::RobotState& s) {
   const fb::Pose& pose = *s.base_pose();
-  const Vector3 p_w_base = vec(pose.position());
+  const Vector3 p_w_base = io::toEigen(pose.position());
   const Quaternion w_q_b(pose.orientation().w(), pose.orientation().x(), pose.orientation().y(),
                          pose.orientation().z());
   robot::setBasePose(p_w_base, w_q_b.normalized(), q_);
@@ -188,7 +178,7 @@ void PlanInputBuilder::measure(const fb::RobotState& s) {
   const bool feet = s.feet() != nullptr && s.feet()->size() > 0;
   for (int l = 0; l < model_.numLegs(); ++l) {
     const fb::Vec3* p = feet ? s.feet()->Get(l)->position() : nullptr;
-    p_w_foot_[l] = p != nullptr ? vec(*p) : robot::getFootPositionWorld(model_, kin_, l);
+    p_w_foot_[l] = p != nullptr ? io::toEigen(*p) : robot::getFootPositionWorld(model_, kin_, l);
   }
 
   // zeta: CoM position and base Euler angles; zeta-dot: the CoM velocity, the joints' share
@@ -198,8 +188,8 @@ void PlanInputBuilder::measure(const fb::RobotState& s) {
   const Vector3 euler = eulerZyx(w_R_b);
   Vector3 v = Vector3::Zero(), omega = Vector3::Zero();
   if (const fb::Twist* t = s.base_twist()) {
-    v = vec(t->linear());
-    omega = vec(t->angular());
+    v = io::toEigen(t->linear());
+    omega = io::toEigen(t->angular());
   }
   robot::baseVelocityFromWorld(q_, v, omega, u_);
   if (s.joint_velocity() != nullptr && s.joint_velocity()->size() > 0) {
@@ -266,7 +256,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
     phase.duration = end - start;
     phase.polygon.clear();
     if (p.vertices() != nullptr) {
-      for (const fb::Vec3* v : *p.vertices()) phase.polygon.push_back(vec(*v));
+      for (const fb::Vec3* v : *p.vertices()) phase.polygon.push_back(io::toEigen(*v));
     }
     phase.stance.clear();
     if (p.legs() == nullptr) continue;
@@ -279,7 +269,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
       if (m == 0) {
         foot.p_w_foot = p_w_foot_[l];
       } else if (footholds != nullptr && footholds->legs()->Get(l)->optimized() != nullptr) {
-        const Vector3 target = vec(*footholds->legs()->Get(l)->optimized());
+        const Vector3 target = io::toEigen(*footholds->legs()->Get(l)->optimized());
         foot.p_w_foot = target + (m - 1) * (target - p_w_last_stance_[l]);
       } else {
         foot.p_w_foot = p_w_last_stance_[l];  // no footholds yet: it lands where it lifted off

@@ -8,6 +8,7 @@
 #include <flatbuffers/flatbuffers.h>
 
 #include "common/tool.hpp"
+#include "stride/common/euler_zyx.hpp"
 #include "stride/motion/motion_types.hpp"
 #include "stride/robot/kinematics.hpp"
 #include "stride/robot/robot_model.hpp"
@@ -23,7 +24,7 @@ struct RobotGeometry {
 RobotGeometry robotGeometry(const robot::RobotModel& model);
 
 // ZYX Euler angles (psi, theta, phi) of R = Rz(psi) Ry(theta) Rx(phi) (Eq. 4.24).
-Vector3 eulerZyx(const Matrix3& R);
+using stride::eulerZyx;
 
 class PlanInputBuilder {
  public:

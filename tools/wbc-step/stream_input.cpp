@@ -6,6 +6,7 @@
 #include <string>
 
 #include "stride/common/grid_view.hpp"
+#include "stride/common/polynomial.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/map/elevation_map.hpp"
 #include "stride/robot/configuration.hpp"
@@ -26,10 +27,6 @@ unsigned sizeOf(const V* v) {
   return v == nullptr ? 0u : v->size();
 }
 
-Vector3 vec(const fb::Vec3& v) {
-  return Vector3(v.x(), v.y(), v.z());
-}
-
 void checkPolynomial(const io::Frame& f, const std::string& what, const fb::PiecewisePolynomial* p,
                      int dims) {
   if (p == nullptr) malformed(f, what + " without trajectory");
@@ -45,16 +42,6 @@ void checkPolynomial(const io::Frame& f, const std::string& what, const fb::Piec
                        " coefficients, dimensions * (degree + 1) = " + std::to_string(n));
     }
     if (!(s->duration() > 0.0)) malformed(f, what + ": a segment with duration <= 0");
-  }
-}
-
-// value, d/dt and d²/dt² of Σ_j c_j τ^(deg − j) (highest power first) by Horner's scheme.
-void horner(const double* c, int degree, double tau, double& v, double& d1, double& d2) {
-  v = d1 = d2 = 0.0;
-  for (int j = 0; j <= degree; ++j) {
-    d2 = d2 * tau + 2.0 * d1;
-    d1 = d1 * tau + v;
-    v = v * tau + c[j];
   }
 }
 
@@ -81,7 +68,7 @@ bool samplePolynomial(const fb::PiecewisePolynomial& p, double t, int dims, doub
   const double* c = s->coefficients()->data();
   for (int d = 0; d < dims; ++d) {
     double v, d1, d2;
-    horner(c + d * (degree + 1), degree, tau, v, d1, d2);
+    evaluatePolynomial(c + d * (degree + 1), degree, tau, v, d1, d2);
     value[d] = v;
     first[d] = hold ? 0.0 : d1;
     second[d] = hold ? 0.0 : d2;
@@ -180,12 +167,12 @@ void StreamInput::build(const tool::Tick& tick, wbc::WbcInput& in) {
   const Quaternion w_q_b = Quaternion(pose.orientation().w(), pose.orientation().x(),
                                       pose.orientation().y(), pose.orientation().z())
                                .normalized();
-  robot::setBasePose(vec(pose.position()), w_q_b, q_);
+  robot::setBasePose(io::toEigen(pose.position()), w_q_b, q_);
   for (int j = 0; j < nj; ++j) q_(robot::kNqBase + j) = s.joint_position()->Get(j);
   Vector3 w_v_b = Vector3::Zero(), w_omega_b = Vector3::Zero();
   if (const fb::Twist* tw = s.base_twist()) {
-    w_v_b = vec(tw->linear());
-    w_omega_b = vec(tw->angular());
+    w_v_b = io::toEigen(tw->linear());
+    w_omega_b = io::toEigen(tw->angular());
   }
   robot::baseVelocityFromWorld(q_, w_v_b, w_omega_b, u_);
   for (int j = 0; j < nj; ++j) {
