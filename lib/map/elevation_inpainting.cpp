@@ -65,7 +65,162 @@ struct ElevationInpainter::Impl {
   std::vector<PlaneSums> sums;
   std::vector<Plane> planes;
   std::vector<char> open;  // per hole component: touches the region's border
+  int nx = 0, ny = 0;
+  double cx = 0.0, cy = 0.0;  // the centre of the region (cells), the planes' origin
+
+  // The steps of fillHoles. Images are ny rows × nx columns: pixel (row iy, col ix) is cell
+  // (ix, iy).
+  int markKnown(const Eigen::Ref<const Layer>& elevation);
+  std::size_t fitHolePlanes(const Eigen::Ref<const Layer>& elevation, int ring_cells);
+  double residualScale(const Eigen::Ref<const Layer>& elevation, int radius_cells) const;
+  void writeResiduals(const Eigen::Ref<const Layer>& elevation, double s);
+  void leaveOpenHoles(std::size_t label_count);
+  void leaveFarCells(double max_distance_cells);
+  int writeFilled(double s, Eigen::Ref<Layer> filled) const;
 };
+
+// The known-cell image and the inpaint mask; the number of holes.
+int ElevationInpainter::Impl::markKnown(const Eigen::Ref<const Layer>& elevation) {
+  known.create(ny, nx, CV_8U);
+  int hole_count = 0;
+  for (int iy = 0; iy < ny; ++iy) {
+    auto* k = known.ptr<std::uint8_t>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      const bool unknown = std::isnan(elevation(ix, iy));
+      k[ix] = unknown ? 0 : 255;
+      hole_count += unknown;
+    }
+  }
+  if (hole_count != 0 && hole_count != nx * ny) cv::bitwise_not(known, holes);
+  return hole_count;
+}
+
+// Planes through the known ring of each hole component (the whole region's plane where a ring
+// fixes none); coordinates centred on the region (cells). The number of components.
+std::size_t ElevationInpainter::Impl::fitHolePlanes(const Eigen::Ref<const Layer>& elevation,
+                                                    int ring_cells) {
+  // Distance of known cells to the holes and, for every cell, the nearest hole component.
+  cv::distanceTransform(known, dist_to_hole, labels, cv::DIST_L2, cv::DIST_MASK_3,
+                        cv::DIST_LABEL_CCOMP);
+  double max_label = 0;
+  cv::minMaxLoc(labels, nullptr, &max_label);
+  const auto label_count = static_cast<std::size_t>(max_label) + 1;
+  sums.assign(label_count, PlaneSums{});
+  planes.assign(label_count, Plane{});
+  PlaneSums all;
+  for (int iy = 0; iy < ny; ++iy) {
+    const auto* k = known.ptr<std::uint8_t>(iy);
+    const auto* d = dist_to_hole.ptr<float>(iy);
+    const auto* l = labels.ptr<int>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (!k[ix]) continue;
+      const double px = ix - cx, py = iy - cy, pz = elevation(ix, iy);
+      all.add(px, py, pz);
+      if (d[ix] <= ring_cells) sums[static_cast<std::size_t>(l[ix])].add(px, py, pz);
+    }
+  }
+  const Plane global = fitPlane(all);
+  for (std::size_t c = 0; c < label_count; ++c) {
+    planes[c] = fitPlane(sums[c]);
+    if (!planes[c].valid()) planes[c] = global;
+  }
+  return label_count;
+}
+
+// Scale: the largest residual that inpaint reads (known cells near a hole) maps to 2^23
+// image units, the float32 mantissa: one unit is max_residual / 2^23 (≤ 1 µm for residuals
+// up to 8 m), so OpenCV's unit-sized bias is negligible and rounding stays below a unit.
+constexpr double kUnits = 8388608.0;  // 2^23
+
+double ElevationInpainter::Impl::residualScale(const Eigen::Ref<const Layer>& elevation,
+                                               int radius_cells) const {
+  double max_residual = 0.0;
+  for (int iy = 0; iy < ny; ++iy) {
+    const auto* k = known.ptr<std::uint8_t>(iy);
+    const auto* d = dist_to_hole.ptr<float>(iy);
+    const auto* l = labels.ptr<int>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (!k[ix] || d[ix] > radius_cells + 1) continue;
+      const Plane& p = planes[static_cast<std::size_t>(l[ix])];
+      max_residual = std::max(max_residual, std::abs(elevation(ix, iy) - p.at(ix - cx, iy - cy)));
+    }
+  }
+  return std::min(kUnits / std::max(max_residual, 1e-9), 1e9);
+}
+
+// (height − plane) · s at the known cells, 0 in the holes.
+void ElevationInpainter::Impl::writeResiduals(const Eigen::Ref<const Layer>& elevation, double s) {
+  // Far cells (never read by inpaint) may exceed the range; clamp them to stay finite.
+  constexpr double kFloatLimit = 2.0 * kUnits;
+  residual.create(ny, nx, CV_32F);
+  for (int iy = 0; iy < ny; ++iy) {
+    const auto* k = known.ptr<std::uint8_t>(iy);
+    const auto* l = labels.ptr<int>(iy);
+    auto* r = residual.ptr<float>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (!k[ix]) {
+        r[ix] = 0.0f;
+        continue;
+      }
+      const Plane& p = planes[static_cast<std::size_t>(l[ix])];
+      const double v = (elevation(ix, iy) - p.at(ix - cx, iy - cy)) * s;
+      r[ix] = static_cast<float>(std::clamp(v, -kFloatLimit, kFloatLimit));
+    }
+  }
+}
+
+// Holes open to the region's border leave the inpaint mask.
+void ElevationInpainter::Impl::leaveOpenHoles(std::size_t label_count) {
+  open.assign(label_count, 0);
+  auto markBorder = [&](int ix, int iy) {
+    if (holes.ptr<std::uint8_t>(iy)[ix])
+      open[static_cast<std::size_t>(labels.ptr<int>(iy)[ix])] = 1;
+  };
+  for (int ix = 0; ix < nx; ++ix) {
+    markBorder(ix, 0);
+    markBorder(ix, ny - 1);
+  }
+  for (int iy = 0; iy < ny; ++iy) {
+    markBorder(0, iy);
+    markBorder(nx - 1, iy);
+  }
+  for (int iy = 0; iy < ny; ++iy) {
+    auto* mask = holes.ptr<std::uint8_t>(iy);
+    const auto* l = labels.ptr<int>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (mask[ix] && open[static_cast<std::size_t>(l[ix])]) mask[ix] = 0;
+    }
+  }
+}
+
+// Hole cells farther than max_distance_cells from every known cell leave the inpaint mask.
+void ElevationInpainter::Impl::leaveFarCells(double max_distance_cells) {
+  cv::distanceTransform(holes, dist_to_known, cv::DIST_L2, cv::DIST_MASK_3);
+  for (int iy = 0; iy < ny; ++iy) {
+    auto* mask = holes.ptr<std::uint8_t>(iy);
+    const auto* d = dist_to_known.ptr<float>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (mask[ix] && d[ix] > max_distance_cells) mask[ix] = 0;
+    }
+  }
+}
+
+// The inpainted residual back on its hole's plane, at every cell of the mask; their number.
+int ElevationInpainter::Impl::writeFilled(double s, Eigen::Ref<Layer> filled) const {
+  int filled_count = 0;
+  for (int iy = 0; iy < ny; ++iy) {
+    const auto* mask = holes.ptr<std::uint8_t>(iy);
+    const auto* l = labels.ptr<int>(iy);
+    const auto* r = residual_filled.ptr<float>(iy);
+    for (int ix = 0; ix < nx; ++ix) {
+      if (!mask[ix]) continue;  // known, or too far: stays NaN
+      const Plane& p = planes[static_cast<std::size_t>(l[ix])];
+      filled(ix, iy) = static_cast<float>(p.at(ix - cx, iy - cy) + r[ix] / s);
+      ++filled_count;
+    }
+  }
+  return filled_count;
+}
 
 ElevationInpainter::ElevationInpainter(const InpaintConfig& config)
     : config_(config), impl_(std::make_unique<Impl>()) {
@@ -114,142 +269,29 @@ int ElevationInpainter::compute(const Eigen::Ref<const Layer>& elevation, double
 
 int ElevationInpainter::fillHoles(const Eigen::Ref<const Layer>& elevation, double resolution,
                                   Eigen::Ref<Layer> filled) {
-  const int nx = static_cast<int>(elevation.rows());
-  const int ny = static_cast<int>(elevation.cols());
-  if (nx == 0 || ny == 0) return 0;
   Impl& m = *impl_;
-  // Images are ny rows × nx columns: pixel (row iy, col ix) is cell (ix, iy).
-  m.known.create(ny, nx, CV_8U);
-  int hole_count = 0;
-  for (int iy = 0; iy < ny; ++iy) {
-    auto* k = m.known.ptr<std::uint8_t>(iy);
-    for (int ix = 0; ix < nx; ++ix) {
-      const bool unknown = std::isnan(elevation(ix, iy));
-      k[ix] = unknown ? 0 : 255;
-      hole_count += unknown;
-    }
-  }
-  if (hole_count == 0 || hole_count == nx * ny) return 0;
-  cv::bitwise_not(m.known, m.holes);
+  m.nx = static_cast<int>(elevation.rows());
+  m.ny = static_cast<int>(elevation.cols());
+  if (m.nx == 0 || m.ny == 0) return 0;
+  const int hole_count = m.markKnown(elevation);
+  if (hole_count == 0 || hole_count == m.nx * m.ny) return 0;
 
   const int radius_cells = std::max(1, static_cast<int>(std::lround(config_.radius / resolution)));
   const int ring_cells = std::max(3, 2 * radius_cells);
-  // Distance of known cells to the holes and, for every cell, the nearest hole component.
-  cv::distanceTransform(m.known, m.dist_to_hole, m.labels, cv::DIST_L2, cv::DIST_MASK_3,
-                        cv::DIST_LABEL_CCOMP);
-  double max_label = 0;
-  cv::minMaxLoc(m.labels, nullptr, &max_label);
-  const auto label_count = static_cast<std::size_t>(max_label) + 1;
-  m.sums.assign(label_count, PlaneSums{});
-  m.planes.assign(label_count, Plane{});
-
-  // Planes through the known ring of each hole; coordinates centred on the map (cells).
-  const double cx = 0.5 * nx, cy = 0.5 * ny;
-  PlaneSums all;
-  for (int iy = 0; iy < ny; ++iy) {
-    const auto* k = m.known.ptr<std::uint8_t>(iy);
-    const auto* d = m.dist_to_hole.ptr<float>(iy);
-    const auto* l = m.labels.ptr<int>(iy);
-    for (int ix = 0; ix < nx; ++ix) {
-      if (!k[ix]) continue;
-      const double px = ix - cx, py = iy - cy, pz = elevation(ix, iy);
-      all.add(px, py, pz);
-      if (d[ix] <= ring_cells) m.sums[static_cast<std::size_t>(l[ix])].add(px, py, pz);
-    }
-  }
-  const Plane global = fitPlane(all);
-  for (std::size_t c = 0; c < label_count; ++c) {
-    m.planes[c] = fitPlane(m.sums[c]);
-    if (!m.planes[c].valid()) m.planes[c] = global;
-  }
-
-  // Scale: the largest residual that inpaint reads (known cells near a hole) maps to 2^23
-  // image units, the float32 mantissa: one unit is max_residual / 2^23 (≤ 1 µm for residuals
-  // up to 8 m), so OpenCV's unit-sized bias is negligible and rounding stays below a unit.
-  double max_residual = 0.0;
-  for (int iy = 0; iy < ny; ++iy) {
-    const auto* k = m.known.ptr<std::uint8_t>(iy);
-    const auto* d = m.dist_to_hole.ptr<float>(iy);
-    const auto* l = m.labels.ptr<int>(iy);
-    for (int ix = 0; ix < nx; ++ix) {
-      if (!k[ix] || d[ix] > radius_cells + 1) continue;
-      const Plane& p = m.planes[static_cast<std::size_t>(l[ix])];
-      max_residual = std::max(max_residual, std::abs(elevation(ix, iy) - p.at(ix - cx, iy - cy)));
-    }
-  }
-  constexpr double kUnits = 8388608.0;  // 2^23
-  const double s = std::min(kUnits / std::max(max_residual, 1e-9), 1e9);
-  // Far cells (never read by inpaint) may exceed the range; clamp them to stay finite.
-  constexpr double kFloatLimit = 2.0 * kUnits;
-  m.residual.create(ny, nx, CV_32F);
-  for (int iy = 0; iy < ny; ++iy) {
-    const auto* k = m.known.ptr<std::uint8_t>(iy);
-    const auto* l = m.labels.ptr<int>(iy);
-    auto* r = m.residual.ptr<float>(iy);
-    for (int ix = 0; ix < nx; ++ix) {
-      if (!k[ix]) {
-        r[ix] = 0.0f;
-        continue;
-      }
-      const Plane& p = m.planes[static_cast<std::size_t>(l[ix])];
-      const double v = (elevation(ix, iy) - p.at(ix - cx, iy - cy)) * s;
-      r[ix] = static_cast<float>(std::clamp(v, -kFloatLimit, kFloatLimit));
-    }
-  }
+  m.cx = 0.5 * m.nx;
+  m.cy = 0.5 * m.ny;
+  const std::size_t label_count = m.fitHolePlanes(elevation, ring_cells);
+  const double s = m.residualScale(elevation, radius_cells);
+  m.writeResiduals(elevation, s);
   // Cells that are not filled — holes open to the region's border (unless fill_open_holes) and
   // cells beyond max_distance — leave the inpaint mask and enter as residual 0, i.e. their
   // hole's own plane: the fill fades to the plane towards them, and cv::inpaint's cost stays
   // proportional to the cells actually filled.
-  if (!config_.fill_open_holes) {
-    m.open.assign(label_count, 0);
-    auto markBorder = [&](int ix, int iy) {
-      if (m.holes.ptr<std::uint8_t>(iy)[ix])
-        m.open[static_cast<std::size_t>(m.labels.ptr<int>(iy)[ix])] = 1;
-    };
-    for (int ix = 0; ix < nx; ++ix) {
-      markBorder(ix, 0);
-      markBorder(ix, ny - 1);
-    }
-    for (int iy = 0; iy < ny; ++iy) {
-      markBorder(0, iy);
-      markBorder(nx - 1, iy);
-    }
-    for (int iy = 0; iy < ny; ++iy) {
-      auto* mask = m.holes.ptr<std::uint8_t>(iy);
-      const auto* l = m.labels.ptr<int>(iy);
-      for (int ix = 0; ix < nx; ++ix) {
-        if (mask[ix] && m.open[static_cast<std::size_t>(l[ix])]) mask[ix] = 0;
-      }
-    }
-  }
-  const bool limit = config_.max_distance > 0.0;
-  const double max_distance_cells = config_.max_distance / resolution;
-  if (limit) {
-    cv::distanceTransform(m.holes, m.dist_to_known, cv::DIST_L2, cv::DIST_MASK_3);
-    for (int iy = 0; iy < ny; ++iy) {
-      auto* mask = m.holes.ptr<std::uint8_t>(iy);
-      const auto* d = m.dist_to_known.ptr<float>(iy);
-      for (int ix = 0; ix < nx; ++ix) {
-        if (mask[ix] && d[ix] > max_distance_cells) mask[ix] = 0;
-      }
-    }
-  }
+  if (!config_.fill_open_holes) m.leaveOpenHoles(label_count);
+  if (config_.max_distance > 0.0) m.leaveFarCells(config_.max_distance / resolution);
   cv::inpaint(m.residual, m.holes, m.residual_filled, radius_cells,
               config_.method == InpaintMethod::kTelea ? cv::INPAINT_TELEA : cv::INPAINT_NS);
-
-  int filled_count = 0;
-  for (int iy = 0; iy < ny; ++iy) {
-    const auto* mask = m.holes.ptr<std::uint8_t>(iy);
-    const auto* l = m.labels.ptr<int>(iy);
-    const auto* r = m.residual_filled.ptr<float>(iy);
-    for (int ix = 0; ix < nx; ++ix) {
-      if (!mask[ix]) continue;  // known, or too far: stays NaN
-      const Plane& p = m.planes[static_cast<std::size_t>(l[ix])];
-      filled(ix, iy) = static_cast<float>(p.at(ix - cx, iy - cy) + r[ix] / s);
-      ++filled_count;
-    }
-  }
-  return filled_count;
+  return m.writeFilled(s, filled);
 }
 
 }  // namespace stride::map

@@ -58,20 +58,7 @@ bool smallestEigenpair(const double c[6], double& lambda0, Eigen::Vector3d& v) {
   return true;
 }
 
-void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, double resolution,
-                                     double radius, SurfaceMeasures& out) {
-  const int nx = static_cast<int>(elevation.rows());
-  const int ny = static_cast<int>(elevation.cols());
-  if (!(resolution > 0.0) || !(radius >= resolution)) {
-    throw std::invalid_argument("surface normals: need resolution > 0 and radius >= resolution");
-  }
-  for (Layer* l :
-       {&out.normal_x, &out.normal_y, &out.normal_z, &out.slope, &out.curvature, &out.roughness}) {
-    l->resize(nx, ny);
-  }
-  if (nx == 0 || ny == 0) return;
-
-  const double rc = radius / resolution;  // radius in cells
+void SurfaceNormalEstimator::prepare(double rc, int nx, int ny) {
   if (rc != radius_cells_) {
     radius_cells_ = rc;
     rows_ = static_cast<int>(std::floor(rc + 1e-9));
@@ -87,7 +74,12 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
     ny_ = ny;
     prefix_.assign(static_cast<std::size_t>(ny) * (nx + 1) * kSums, 0.0);
   }
+}
 
+double SurfaceNormalEstimator::prefixSums(const Eigen::Ref<const Layer>& elevation,
+                                          double inv_res) {
+  const int nx = static_cast<int>(elevation.rows());
+  const int ny = static_cast<int>(elevation.cols());
   // Coordinates in cells (x = ix, y = iy, z = (h − h_ref)/res): one scale for all three axes,
   // so eigenvectors are those of the metric covariance, and small numbers for the sums.
   double h_ref = 0.0;
@@ -98,7 +90,6 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
       break;
     }
   }
-  const double inv_res = 1.0 / resolution;
   for (int iy = 0; iy < ny; ++iy) {
     double* p = &prefix_[static_cast<std::size_t>(iy) * (nx + 1) * kSums];
     std::fill(p, p + kSums, 0.0);
@@ -123,6 +114,25 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
       q[9] = o[9] + z * z;
     }
   }
+  return h_ref;
+}
+
+void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, double resolution,
+                                     double radius, SurfaceMeasures& out) {
+  const int nx = static_cast<int>(elevation.rows());
+  const int ny = static_cast<int>(elevation.cols());
+  if (!(resolution > 0.0) || !(radius >= resolution)) {
+    throw std::invalid_argument("surface normals: need resolution > 0 and radius >= resolution");
+  }
+  for (Layer* l :
+       {&out.normal_x, &out.normal_y, &out.normal_z, &out.slope, &out.curvature, &out.roughness}) {
+    l->resize(nx, ny);
+  }
+  if (nx == 0 || ny == 0) return;
+
+  prepare(radius / resolution, nx, ny);
+  const double inv_res = 1.0 / resolution;
+  const double h_ref = prefixSums(elevation, inv_res);
 
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {

@@ -43,6 +43,12 @@ class SurfaceNormalEstimator {
                SurfaceMeasures& out);
 
  private:
+  // The steps of compute: the disc of radius rc cells (rows_, half_width_) and the buffers for
+  // an nx × ny map; the per-row prefix sums of the cell coordinates (returns h_ref, the height
+  // the z coordinates are taken from).
+  void prepare(double rc, int nx, int ny);
+  double prefixSums(const Eigen::Ref<const Layer>& elevation, double inv_res);
+
   std::vector<double> prefix_;   // per row: (nx + 1) × kSums running sums
   std::vector<int> half_width_;  // disc run half-width of row offset dy = −R … R
   int nx_ = 0, ny_ = 0, rows_ = -1;

@@ -206,37 +206,26 @@ void DenseQpSolver::dropConstraint(int position) {
   --q_;
 }
 
-QpStatus DenseQpSolver::run(const Problem& P) {
-  const int n = n_;
-  const int m_eq = m_eq_;
-  const int m_in = m_in_;
-  q_ = q_eq_ = 0;
-  iterations_ = 0;
-  y_eq_.head(m_eq).setZero();
-  y_in_.head(m_in).setZero();
-  active_position_in_.head(m_in).setConstant(-1);
-  const int max_iterations =
-      settings_.max_iterations > 0 ? settings_.max_iterations : 10 * (n + m_eq + m_in) + 10;
-  const double feas_tol = settings_.feasibility_tolerance;
-
-  if (!P.g.allFinite() || !P.b_eq.allFinite() || !P.f.allFinite() || !P.A_eq.allFinite() ||
-      !P.D.allFinite()) {
-    x_.head(n).setConstant(std::numeric_limits<double>::quiet_NaN());
-    return finish(QpStatus::kNumericalFailure, P);
-  }
-
+double DenseQpSolver::unconstrainedMinimum(const Problem& P) {
   // GI83 step 0: the unconstrained minimum x = −H⁻¹g = −J0 J0ᵀ g, empty active set.
+  const int n = n_;
   const auto J0 = P.factor.J0();
   J_.topLeftCorner(n, n) = J0;
   auto x = x_.head(n);
   d_.head(n).noalias() = J0.transpose().triangularView<Eigen::Lower>() * P.g;
   x.noalias() = J0.triangularView<Eigen::Upper>() * d_.head(n);
   x = -x;
-  double x_scale = x.norm();  // largest ‖x‖ of the iterates, see kIterateNoise
+  return x.norm();
+}
 
+std::optional<QpStatus> DenseQpSolver::addEqualities(const Problem& P, int max_iterations,
+                                                     double& x_scale) {
   // Equalities first, each with a full step (no inequality is active yet, so no partial step
   // can occur); their multipliers are free in sign and they are never dropped afterwards.
-  for (int i = 0; i < m_eq; ++i) {
+  const int n = n_;
+  const double feas_tol = settings_.feasibility_tolerance;
+  auto x = x_.head(n);
+  for (int i = 0; i < m_eq_; ++i) {
     if (iterations_ >= max_iterations) return finish(QpStatus::kMaxIterations, P);
     const auto a = P.A_eq.row(i);
     n_p_.head(n) = -a.transpose();
@@ -255,81 +244,116 @@ QpStatus DenseQpSolver::run(const Problem& P) {
     ++q_eq_;
     ++iterations_;
   }
+  return std::nullopt;
+}
 
-  if (m_in == 0) return finish(QpStatus::kOptimal, P);
-  row_norm_in_.head(m_in) = P.D.rowwise().norm();
+int DenseQpSolver::mostViolated(const Problem& P, double& x_scale) {
+  // GI83 step 1: pick the most violated inequality, measured as a distance (residual over the
+  // row norm) so that scaling a row does not change the choice.
+  const int m_in = m_in_;
+  const double feas_tol = settings_.feasibility_tolerance;
+  const auto x = x_.head(n_);
   auto s_in = s_in_.head(m_in);
-  while (true) {
-    if (!x.allFinite() || !u_.head(q_).allFinite()) return finish(QpStatus::kNumericalFailure, P);
-    // GI83 step 1: pick the most violated inequality, measured as a distance (residual over the
-    // row norm) so that scaling a row does not change the choice.
-    s_in.noalias() = P.f - P.D * x;
-    const double x_norm = x.norm();
-    x_scale = std::max(x_scale, x_norm);
-    int p = -1;
-    double worst = 0.0;
-    for (int j = 0; j < m_in; ++j) {
-      if (active_position_in_(j) >= 0) continue;
-      const double threshold = feas_tol * (std::abs(P.f(j)) + row_norm_in_(j) * x_norm) +
-                               kIterateNoise * row_norm_in_(j) * x_scale;
-      if (!(s_in(j) < -threshold)) continue;
-      const double distance =
-          s_in(j) / std::max(row_norm_in_(j), std::numeric_limits<double>::min());
-      if (distance < worst) {
-        worst = distance;
-        p = j;
-      }
+  s_in.noalias() = P.f - P.D * x;
+  const double x_norm = x.norm();
+  x_scale = std::max(x_scale, x_norm);
+  int p = -1;
+  double worst = 0.0;
+  for (int j = 0; j < m_in; ++j) {
+    if (active_position_in_(j) >= 0) continue;
+    const double threshold = feas_tol * (std::abs(P.f(j)) + row_norm_in_(j) * x_norm) +
+                             kIterateNoise * row_norm_in_(j) * x_scale;
+    if (!(s_in(j) < -threshold)) continue;
+    const double distance = s_in(j) / std::max(row_norm_in_(j), std::numeric_limits<double>::min());
+    if (distance < worst) {
+      worst = distance;
+      p = j;
     }
-    if (p < 0) return finish(QpStatus::kOptimal, P);
+  }
+  return p;
+}
 
-    const auto d_p = P.D.row(p);
-    n_p_.head(n) = -d_p.transpose();
-    double s_p = s_in(p);
-    double u_p = 0.0;
-    // GI83 step 2: move until p is satisfied (full step, p joins the active set) or an active
-    // inequality's multiplier reaches zero first (partial step, that constraint leaves).
-    while (true) {
-      if (iterations_ >= max_iterations) return finish(QpStatus::kMaxIterations, P);
-      const bool dependent = computeStepDirections();
-      const int q = q_;
-      auto r = r_.head(q);
-      auto u = u_.head(q);
-      // Step 2(b): partial step length t1, the largest dual step keeping u ≥ 0 on inequalities.
-      double t1 = kInf;
-      int k = -1;
-      if (q > q_eq_) {
-        const double r_noise = kDualStepNoise * r.cwiseAbs().maxCoeff();
-        for (int l = q_eq_; l < q; ++l) {
-          if (r(l) > r_noise) {
-            const double ratio = u(l) / r(l);
-            if (ratio < t1) {
-              t1 = ratio;
-              k = l;
-            }
+std::optional<QpStatus> DenseQpSolver::satisfy(const Problem& P, int p, int max_iterations) {
+  const int n = n_;
+  auto x = x_.head(n);
+  const auto d_p = P.D.row(p);
+  n_p_.head(n) = -d_p.transpose();
+  double s_p = s_in_(p);
+  double u_p = 0.0;
+  // GI83 step 2: move until p is satisfied (full step, p joins the active set) or an active
+  // inequality's multiplier reaches zero first (partial step, that constraint leaves).
+  while (true) {
+    if (iterations_ >= max_iterations) return finish(QpStatus::kMaxIterations, P);
+    const bool dependent = computeStepDirections();
+    const int q = q_;
+    auto r = r_.head(q);
+    auto u = u_.head(q);
+    // Step 2(b): partial step length t1, the largest dual step keeping u ≥ 0 on inequalities.
+    double t1 = kInf;
+    int k = -1;
+    if (q > q_eq_) {
+      const double r_noise = kDualStepNoise * r.cwiseAbs().maxCoeff();
+      for (int l = q_eq_; l < q; ++l) {
+        if (r(l) > r_noise) {
+          const double ratio = u(l) / r(l);
+          if (ratio < t1) {
+            t1 = ratio;
+            k = l;
           }
         }
       }
-      // Full step length t2: makes s_p zero along z, with zᵀn_p = ‖d₂‖².
-      const double t2 = dependent ? kInf : std::max(0.0, -s_p) / (norm_d2_ * norm_d2_);
-      if (t1 == kInf && t2 == kInf) {
-        // Step 2(c)(i): n_p is a non-positive combination of active normals that all hold with
-        // equality, so no x satisfies them and p together.
-        return finish(QpStatus::kInfeasible, P);
-      }
-      const double t = std::min(t1, t2);
-      if (t2 < kInf) x += t * z_.head(n);  // step 2(c)(ii) is a pure dual step (z = 0)
-      u -= t * r;
-      u_p += t;
-      for (int l = q_eq_; l < q; ++l) u(l) = std::max(u(l), 0.0);  // rounding below zero
-      ++iterations_;
-      if (t2 <= t1) {
-        addConstraint(m_eq + p, u_p);
-        break;
-      }
-      u(k) = 0.0;
-      dropConstraint(k);
-      s_p = P.f(p) - d_p.dot(x);
     }
+    // Full step length t2: makes s_p zero along z, with zᵀn_p = ‖d₂‖².
+    const double t2 = dependent ? kInf : std::max(0.0, -s_p) / (norm_d2_ * norm_d2_);
+    if (t1 == kInf && t2 == kInf) {
+      // Step 2(c)(i): n_p is a non-positive combination of active normals that all hold with
+      // equality, so no x satisfies them and p together.
+      return finish(QpStatus::kInfeasible, P);
+    }
+    const double t = std::min(t1, t2);
+    if (t2 < kInf) x += t * z_.head(n);  // step 2(c)(ii) is a pure dual step (z = 0)
+    u -= t * r;
+    u_p += t;
+    for (int l = q_eq_; l < q; ++l) u(l) = std::max(u(l), 0.0);  // rounding below zero
+    ++iterations_;
+    if (t2 <= t1) {
+      addConstraint(m_eq_ + p, u_p);
+      return std::nullopt;
+    }
+    u(k) = 0.0;
+    dropConstraint(k);
+    s_p = P.f(p) - d_p.dot(x);
+  }
+}
+
+QpStatus DenseQpSolver::run(const Problem& P) {
+  const int n = n_;
+  const int m_eq = m_eq_;
+  const int m_in = m_in_;
+  q_ = q_eq_ = 0;
+  iterations_ = 0;
+  y_eq_.head(m_eq).setZero();
+  y_in_.head(m_in).setZero();
+  active_position_in_.head(m_in).setConstant(-1);
+  const int max_iterations =
+      settings_.max_iterations > 0 ? settings_.max_iterations : 10 * (n + m_eq + m_in) + 10;
+
+  if (!P.g.allFinite() || !P.b_eq.allFinite() || !P.f.allFinite() || !P.A_eq.allFinite() ||
+      !P.D.allFinite()) {
+    x_.head(n).setConstant(std::numeric_limits<double>::quiet_NaN());
+    return finish(QpStatus::kNumericalFailure, P);
+  }
+  double x_scale = unconstrainedMinimum(P);  // largest ‖x‖ of the iterates, see kIterateNoise
+  if (const auto status = addEqualities(P, max_iterations, x_scale)) return *status;
+
+  if (m_in == 0) return finish(QpStatus::kOptimal, P);
+  row_norm_in_.head(m_in) = P.D.rowwise().norm();
+  while (true) {
+    if (!x_.head(n).allFinite() || !u_.head(q_).allFinite())
+      return finish(QpStatus::kNumericalFailure, P);
+    const int p = mostViolated(P, x_scale);
+    if (p < 0) return finish(QpStatus::kOptimal, P);
+    if (const auto status = satisfy(P, p, max_iterations)) return *status;
   }
 }
 

@@ -14,6 +14,7 @@
 // copied into a temporary, i.e. allocate). A problem without equalities (or inequalities) passes
 // a matrix with zero rows, e.g. Eigen::MatrixXd(0, n) or M.topRows(0), and an empty vector.
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 
 #include "stride/qp/hessian_factor.hpp"
@@ -92,6 +93,16 @@ class DenseQpSolver {
                   const Eigen::Ref<const Eigen::MatrixXd>& D,
                   const Eigen::Ref<const Eigen::VectorXd>& f) const;
   QpStatus run(const Problem& problem);
+  // The steps of run (Goldfarb and Idnani 1983); a status where the solve ends in a step.
+  // Step 0: x = −H⁻¹g, empty active set; returns ‖x‖.
+  double unconstrainedMinimum(const Problem& problem);
+  // The equalities, each with a full step; x_scale grows with the iterates.
+  std::optional<QpStatus> addEqualities(const Problem& problem, int max_iterations,
+                                        double& x_scale);
+  // Step 1: the most violated inactive inequality (residuals in s_in_), -1 when none is.
+  int mostViolated(const Problem& problem, double& x_scale);
+  // Step 2: full and partial steps until inequality p holds and joins the active set.
+  std::optional<QpStatus> satisfy(const Problem& problem, int p, int max_iterations);
   // d = Jᵀ n_p, z = J₂ d₂ (primal step direction), r = R⁻¹ d₁ (negative dual step direction);
   // returns whether n_p is linearly dependent on the active normals (z = 0).
   bool computeStepDirections();

@@ -225,7 +225,30 @@ struct RecordEvaluator::Impl {
       fall(f.stamp(), e.text() ? e.text()->str() : code);
   }
 
+  // One RobotState, in the steps below.
   void robotState(const io::Frame& f, const fb::RobotState& s);
+  struct BaseState {
+    Position3 base = Position3::Zero();
+    Quaternion w_q_b = Quaternion::Identity();
+    Matrix3 w_R_b = Matrix3::Identity();
+    Vector3 w_v = Vector3::Zero(), w_omega = Vector3::Zero();
+  };
+  struct Contacts {
+    std::vector<Position> xy;             // feet in contact
+    std::vector<Vector3> points;          // ground points of the loaded feet
+    double fz_sum = 0.0;                  // their vertical force, N
+    Position cop_sum = Position::Zero();  // force-weighted positions
+  };
+  TickSample baseSample(const io::Frame& f, const fb::RobotState& s, BaseState& b) const;
+  void trackVelocity(double t, TickSample& ts);
+  void kinematics(const io::Frame& f, const fb::RobotState& s, const BaseState& b, int legs,
+                  TickSample& ts);
+  void bodyVelocities(const io::Frame& f, const fb::RobotState& s, const BaseState& b);
+  Contacts contacts(const io::Frame& f, const fb::RobotState& s, const BaseState& b, int legs,
+                    TickSample& ts);
+  void checkFall(double t, const BaseState& b, TickSample& ts);
+  void centreOfPressure(const Contacts& c, TickSample& ts);
+  void queueExecutedZmp(double t, const BaseState& b, const Contacts& c, TickSample& ts);
   void executedZmp(const ExecutedTick& before, const ExecutedTick& tick, const ExecutedTick& after);
   // The first sample time in [from, until] at which the plan's ZMP or normal force violates
   // its support (ReportOptions), if any.
@@ -320,91 +343,105 @@ void RecordEvaluator::Impl::addPlan(Trajectory plan, std::vector<Polygon> suppor
   has_last_plan = true;
 }
 
-void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState& s) {
-  const double t = f.stamp();
-  const int legs = s.feet() ? static_cast<int>(s.feet()->size()) : 0;
-  if (model && legs != model->numLegs())
-    throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
-                                std::to_string(legs) + " feet, the robot model " +
-                                std::to_string(model->numLegs()) + " legs");
+// The base's pose and velocity of a RobotState: position, ZYX angles, the velocity in the
+// heading frame.
+TickSample RecordEvaluator::Impl::baseSample(const io::Frame& f, const fb::RobotState& s,
+                                             BaseState& b) const {
   const fb::Pose* pose = s.base_pose();
-  const Position3 base = pose ? vec(&pose->position()) : Position3::Zero();
-  Quaternion w_q_b = Quaternion::Identity();
+  b.base = pose ? vec(&pose->position()) : Position3::Zero();
+  b.w_q_b = Quaternion::Identity();
   if (pose)
-    w_q_b = Quaternion(pose->orientation().w(), pose->orientation().x(), pose->orientation().y(),
-                       pose->orientation().z());
-  if (w_q_b.norm() > 0) w_q_b.normalize();
-  const Matrix3 w_R_b = w_q_b.toRotationMatrix();
+    b.w_q_b = Quaternion(pose->orientation().w(), pose->orientation().x(), pose->orientation().y(),
+                         pose->orientation().z());
+  if (b.w_q_b.norm() > 0) b.w_q_b.normalize();
+  b.w_R_b = b.w_q_b.toRotationMatrix();
 
   TickSample ts;
-  ts.stamp = t;
+  ts.stamp = f.stamp();
   ts.seq = f.seq();
-  ts.base = base;
+  ts.base = b.base;
   // w_R_b = Rz(yaw) Ry(pitch) Rx(roll) (Eq. 4.24).
-  const Vector3 euler = eulerZyx(w_R_b);
+  const Vector3 euler = eulerZyx(b.w_R_b);
   ts.yaw = euler(0);
   ts.pitch = euler(1);
   ts.roll = euler(2);
-  const Vector3 w_v = s.base_twist() ? vec(&s.base_twist()->linear()) : Vector3::Zero();
-  const Vector3 w_omega = s.base_twist() ? vec(&s.base_twist()->angular()) : Vector3::Zero();
+  b.w_v = s.base_twist() ? vec(&s.base_twist()->linear()) : Vector3::Zero();
+  b.w_omega = s.base_twist() ? vec(&s.base_twist()->angular()) : Vector3::Zero();
   // The heading frame: yaw only (VelocityCommand's frame).
-  ts.v_heading = Eigen::AngleAxisd(-ts.yaw, Vector3::UnitZ()) * w_v;
-  ts.omega_z = w_omega.z();
+  ts.v_heading = Eigen::AngleAxisd(-ts.yaw, Vector3::UnitZ()) * b.w_v;
+  ts.omega_z = b.w_omega.z();
+  return ts;
+}
 
-  if (!any_state) {
-    any_state = true;
-    first_xy = base.head<2>();
-    first_stamp = t;
-  }
-  last_xy = base.head<2>();
-  last_stamp = t;
-  ++r.ticks;
-
-  // Velocity tracking (the command's frame is the heading frame).
+// Velocity tracking (the command's frame is the heading frame).
+void RecordEvaluator::Impl::trackVelocity(double t, TickSample& ts) {
   ts.cmd_v_x = ts.cmd_v_y = ts.cmd_omega_z = kNaN;
-  if (has_command) {
-    ts.cmd_v_x = cmd_vx;
-    ts.cmd_v_y = cmd_vy;
-    ts.cmd_omega_z = cmd_wz;
-    if (t - cmd_stamp >= options.settle_time - 1e-9) {
-      ts.in_vel_rms = true;
-      const double ex = ts.v_heading.x() - cmd_vx, ey = ts.v_heading.y() - cmd_vy;
-      vel_sq += ex * ex + ey * ey;
-      const double ew = ts.omega_z - cmd_wz;
-      yaw_sq += ew * ew;
-      ++vel_n;
-    }
+  if (!has_command) return;
+  ts.cmd_v_x = cmd_vx;
+  ts.cmd_v_y = cmd_vy;
+  ts.cmd_omega_z = cmd_wz;
+  if (t - cmd_stamp >= options.settle_time - 1e-9) {
+    ts.in_vel_rms = true;
+    const double ex = ts.v_heading.x() - cmd_vx, ey = ts.v_heading.y() - cmd_vy;
+    vel_sq += ex * ex + ey * ey;
+    const double ew = ts.omega_z - cmd_wz;
+    yaw_sq += ew * ew;
+    ++vel_n;
   }
+}
 
-  // Kinematics: hip-to-foot distances (Eq. 4.22) and the centre of mass.
+// Kinematics: hip-to-foot distances (Eq. 4.22) and the centre of mass, then the bodies'
+// velocities for the slip.
+void RecordEvaluator::Impl::kinematics(const io::Frame& f, const fb::RobotState& s,
+                                       const BaseState& b, int legs, TickSample& ts) {
   ts.hip_foot.assign(legs, kNaN);
   ts.com.setConstant(kNaN);
-  if (model) {
-    const int nj = model->numJoints();
-    const int given = s.joint_position() ? static_cast<int>(s.joint_position()->size()) : 0;
-    if (given != nj)
-      throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
-                                  std::to_string(given) + " joint positions, the robot model " +
-                                  std::to_string(nj) + " joints");
-    q.head<3>() = base;
-    q(3) = w_q_b.w();
-    q(4) = w_q_b.x();
-    q(5) = w_q_b.y();
-    q(6) = w_q_b.z();
-    for (int j = 0; j < nj; ++j) q(robot::kNqBase + j) = s.joint_position()->Get(j);
-    robot::computeForwardKinematics(*model, *kin, q);
-    ts.com = robot::getCenterOfMassWorld(*model, *kin);
-    for (int leg = 0; leg < legs; ++leg)
-      ts.hip_foot[leg] = (robot::getHipPositionWorld(*model, *kin, leg) -
-                          robot::getFootPositionWorld(*model, *kin, leg))
-                             .norm();
-  }
+  if (!model) return;
+  const int nj = model->numJoints();
+  const int given = s.joint_position() ? static_cast<int>(s.joint_position()->size()) : 0;
+  if (given != nj)
+    throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
+                                std::to_string(given) + " joint positions, the robot model " +
+                                std::to_string(nj) + " joints");
+  q.head<3>() = b.base;
+  q(3) = b.w_q_b.w();
+  q(4) = b.w_q_b.x();
+  q(5) = b.w_q_b.y();
+  q(6) = b.w_q_b.z();
+  for (int j = 0; j < nj; ++j) q(robot::kNqBase + j) = s.joint_position()->Get(j);
+  robot::computeForwardKinematics(*model, *kin, q);
+  ts.com = robot::getCenterOfMassWorld(*model, *kin);
+  for (int leg = 0; leg < legs; ++leg)
+    ts.hip_foot[leg] = (robot::getHipPositionWorld(*model, *kin, leg) -
+                        robot::getFootPositionWorld(*model, *kin, leg))
+                           .norm();
+}
 
-  // Contacts: slip, ground estimate, hip-foot limits, centre of pressure. Slip is the velocity
-  // of the foot sphere's point on the ground, c = p - r n (n the measured contact normal), along
-  // the ground: v_c = v_p + omega_foot x (c - p) from the kinematics of the tick's joint and
-  // base velocities, so a rolling sphere (v_c = 0) does not slip; only feet that push (n . f >
-  // 0) at both ticks count.
+void RecordEvaluator::Impl::bodyVelocities(const io::Frame& f, const fb::RobotState& s,
+                                           const BaseState& b) {
+  if (!model) return;
+  const int nj = model->numJoints();
+  const int given = s.joint_velocity() ? static_cast<int>(s.joint_velocity()->size()) : 0;
+  if (given != nj)
+    throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
+                                std::to_string(given) + " joint velocities, the robot model " +
+                                std::to_string(nj) + " joints");
+  u.head<3>() = b.w_R_b.transpose() * b.w_v;
+  u.segment<3>(3) = b.w_R_b.transpose() * b.w_omega;
+  for (int j = 0; j < nj; ++j) u(kDofBase + j) = s.joint_velocity()->Get(j);
+  robot::updateBodyVelocities(*model, *kin, u);
+}
+
+// Contacts: slip, ground estimate, hip-foot limits, centre of pressure. Slip is the velocity
+// of the foot sphere's point on the ground, c = p - r n (n the measured contact normal), along
+// the ground: v_c = v_p + omega_foot x (c - p) from the kinematics of the tick's joint and
+// base velocities, so a rolling sphere (v_c = 0) does not slip; only feet that push (n . f >
+// 0) at both ticks count.
+RecordEvaluator::Impl::Contacts RecordEvaluator::Impl::contacts(const io::Frame& f,
+                                                                const fb::RobotState& s,
+                                                                const BaseState& b, int legs,
+                                                                TickSample& ts) {
+  const double t = f.stamp();
   ts.contact.assign(legs, false);
   ts.slip.assign(legs, kNaN);
   if (static_cast<int>(prev_contact.size()) != legs) {
@@ -413,22 +450,9 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
     last_ground_point.assign(legs, std::nullopt);
   }
   std::vector<bool> loaded(legs, false);
-  if (model) {
-    const int nj = model->numJoints();
-    const int given = s.joint_velocity() ? static_cast<int>(s.joint_velocity()->size()) : 0;
-    if (given != nj)
-      throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
-                                  std::to_string(given) + " joint velocities, the robot model " +
-                                  std::to_string(nj) + " joints");
-    u.head<3>() = w_R_b.transpose() * w_v;
-    u.segment<3>(3) = w_R_b.transpose() * w_omega;
-    for (int j = 0; j < nj; ++j) u(kDofBase + j) = s.joint_velocity()->Get(j);
-    robot::updateBodyVelocities(*model, *kin, u);
-  }
-  std::vector<Position> contact_xy;
-  std::vector<Vector3> contact_points;
-  double ground_sum = 0.0, fz_sum = 0.0;
-  Position cop_sum = Position::Zero();
+  bodyVelocities(f, s, b);
+  Contacts out;
+  double ground_sum = 0.0;
   for (int leg = 0; leg < legs; ++leg) {
     const fb::FootState* foot = s.feet()->Get(leg);
     const Position3 p = vec(foot->position());
@@ -439,19 +463,19 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
       Vector3 n = vec(foot->normal());
       n = n.norm() > 1e-9 ? Vector3(n.normalized()) : Vector3(Vector3::UnitZ());
       const Vector3 c = p - radius * n;
-      contact_xy.push_back(p.head<2>());
+      out.xy.push_back(p.head<2>());
       // A contact flagged without a pushing normal force (simulate flags a foot within 1 mm of
       // the ground) neither supports the robot nor slips.
       loaded[leg] = n.dot(vec(foot->force())) > 0.0;
       if (loaded[leg]) {
-        contact_points.push_back(c);
+        out.points.push_back(c);
         last_ground_point[leg] = c;
       }
       ground_sum += p.z() - radius;
       const double fz = vec(foot->force()).z();
       if (fz > 0.0) {
-        fz_sum += fz;
-        cop_sum += fz * p.head<2>();
+        out.fz_sum += fz;
+        out.cop_sum += fz * p.head<2>();
       }
       if (model && loaded[leg] && prev_loaded[leg] && t - first_stamp >= options.startup_time) {
         const robot::Leg& l = model->leg(leg);
@@ -473,55 +497,87 @@ void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState&
     prev_contact[leg] = contact;
   }
   prev_loaded = loaded;
-  if (!contact_xy.empty()) ground = ground_sum / static_cast<double>(contact_xy.size());
+  if (!out.xy.empty()) ground = ground_sum / static_cast<double>(out.xy.size());
+  return out;
+}
 
-  // Falls: the base too low above the feet in contact or too tilted (the criteria of
-  // simulate's fall check, with the feet standing in for the terrain under the base).
-  ts.height = ground ? base.z() - *ground : kNaN;
-  const double tilt = std::acos(std::clamp(w_R_b(2, 2), -1.0, 1.0));
+// Falls: the base too low above the feet in contact or too tilted (the criteria of
+// simulate's fall check, with the feet standing in for the terrain under the base).
+void RecordEvaluator::Impl::checkFall(double t, const BaseState& b, TickSample& ts) {
+  ts.height = ground ? b.base.z() - *ground : kNaN;
+  const double tilt = std::acos(std::clamp(b.w_R_b(2, 2), -1.0, 1.0));
   if (ground && ts.height < fallMinHeight())
     fall(t, "base " + std::to_string(ts.height) + " m above the feet in contact (limit " +
                 std::to_string(fallMinHeight()) + " m)");
   if (tilt > fallMaxTilt())
     fall(t, "base tilted " + std::to_string(tilt) + " rad (limit " + std::to_string(fallMaxTilt()) +
                 " rad)");
+}
 
-  // Measured centre of pressure against the feet in contact.
+// Measured centre of pressure against the feet in contact.
+void RecordEvaluator::Impl::centreOfPressure(const Contacts& c, TickSample& ts) {
   ts.cop.setConstant(kNaN);
   ts.cop_margin = kNaN;
-  if (fz_sum > 0.0) {
-    ts.cop = cop_sum / fz_sum;
-    if (const auto m = supportMargin(ts.cop, contact_xy)) {
+  if (c.fz_sum > 0.0) {
+    ts.cop = c.cop_sum / c.fz_sum;
+    if (const auto m = supportMargin(ts.cop, c.xy)) {
       ts.cop_margin = *m;
       r.cop_margin_min = std::min(r.cop_margin_min.value_or(*m), *m);
     }
   }
+}
 
-  // The executed motion's ZMP (Eq. 4.19, Eq. 4.20), evaluated half a difference window later: the
-  // support plane is the least-squares plane through every leg's latest contact point (Eq. 4.2)
-  // through the centroid of the feet in contact, their polygon the support.
+// The executed motion's ZMP (Eq. 4.19, Eq. 4.20), evaluated half a difference window later: the
+// support plane is the least-squares plane through every leg's latest contact point (Eq. 4.2)
+// through the centroid of the feet in contact, their polygon the support.
+void RecordEvaluator::Impl::queueExecutedZmp(double t, const BaseState& b, const Contacts& c,
+                                             TickSample& ts) {
   ts.zmp.setConstant(kNaN);
   ts.zmp_margin = kNaN;
-  if (model) {
-    ExecutedTick e;
-    e.t = t;
-    e.series_index = series.size();
-    e.com = ts.com;
-    e.w_omega = w_omega;
-    e.w_R_b = w_R_b;
-    e.contacts = contact_points;
-    std::vector<Vector3> latest;
-    for (const auto& g : last_ground_point)
-      if (g) latest.push_back(*g);
-    e.plane = supportPlane(latest, contact_points);
-    window.push_back(std::move(e));
-    if (half_window == 0 && window.size() >= 2) {
-      const double dt = window[1].t - window[0].t;
-      half_window =
-          dt > 0.0 ? std::max(1, static_cast<int>(std::lround(options.zmp_difference_time / dt)))
-                   : 1;
-    }
+  if (!model) return;
+  ExecutedTick e;
+  e.t = t;
+  e.series_index = series.size();
+  e.com = ts.com;
+  e.w_omega = b.w_omega;
+  e.w_R_b = b.w_R_b;
+  e.contacts = c.points;
+  std::vector<Vector3> latest;
+  for (const auto& g : last_ground_point)
+    if (g) latest.push_back(*g);
+  e.plane = supportPlane(latest, c.points);
+  window.push_back(std::move(e));
+  if (half_window == 0 && window.size() >= 2) {
+    const double dt = window[1].t - window[0].t;
+    half_window =
+        dt > 0.0 ? std::max(1, static_cast<int>(std::lround(options.zmp_difference_time / dt))) : 1;
   }
+}
+
+void RecordEvaluator::Impl::robotState(const io::Frame& f, const fb::RobotState& s) {
+  const double t = f.stamp();
+  const int legs = s.feet() ? static_cast<int>(s.feet()->size()) : 0;
+  if (model && legs != model->numLegs())
+    throw std::invalid_argument("RobotState seq " + std::to_string(f.seq()) + " has " +
+                                std::to_string(legs) + " feet, the robot model " +
+                                std::to_string(model->numLegs()) + " legs");
+  BaseState b;
+  TickSample ts = baseSample(f, s, b);
+  if (!any_state) {
+    any_state = true;
+    first_xy = b.base.head<2>();
+    first_stamp = t;
+  }
+  last_xy = b.base.head<2>();
+  last_stamp = t;
+  ++r.ticks;
+
+  trackVelocity(t, ts);
+  kinematics(f, s, b, legs, ts);
+  const Contacts c = contacts(f, s, b, legs, ts);
+  checkFall(t, b, ts);
+  centreOfPressure(c, ts);
+  queueExecutedZmp(t, b, c, ts);
   if (options.keep_series) series.push_back(std::move(ts));
   while (half_window > 0 && static_cast<int>(window.size()) >= 2 * half_window + 1) {
     executedZmp(window[0], window[half_window], window[2 * half_window]);

@@ -428,7 +428,48 @@ class RobotModelAssembler {
     for (int b = 0; b < static_cast<int>(raw.size()); ++b) {
       for (const auto& [link, b_T_link] : raw[b].links) where[link->name] = {b, b_T_link};
     }
+    const std::vector<RawLeg> legs = orderedLegs(config, raw, where);
+    const std::vector<int> order = bodyOrder(raw);
+    std::vector<int> index_of(raw.size());
+    for (int i = 0; i < static_cast<int>(order.size()); ++i) index_of[order[i]] = i;
 
+    RobotModel model;
+    model.name_ = urdf->getName();
+    const int nb = static_cast<int>(order.size());
+    const int nj = nb - 1;
+    model.q_min_ = VectorX::Constant(nj, -kInf);
+    model.q_max_ = VectorX::Constant(nj, kInf);
+    model.v_max_ = VectorX::Constant(nj, kInf);
+    model.tau_max_ = VectorX::Constant(nj, kInf);
+    for (int i = 0; i < nb; ++i) {
+      const RawBody& rb = raw[order[i]];
+      model.bodies_.push_back(body(rb, i, inertia[order[i]], index_of, where, model));
+      model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
+      for (const auto& [link, b_T_link] : rb.links) {
+        model.frames_.push_back({link->name, i, b_T_link});
+        appendCollisionShapes(*link, i, model.numFrames() - 1, b_T_link, model.shapes_);
+      }
+      model.total_mass_ += inertia[order[i]].mass;
+    }
+    model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
+    addLegs(*urdf, legs, index_of, model);
+
+    applyConfig(config, model);
+    model.parameters_ = resolveRobotParameters(model, config);
+    for (int l = 0; l < model.numLegs(); ++l) {
+      const Leg& leg = model.legs_[l];
+      for (std::size_t k = 0; k < leg.joints.size(); ++k) {
+        model.q_nominal_(leg.joints[k]) = model.parameters_.legs[l].nominal_joints(k);
+      }
+    }
+    return model;
+  }
+
+ private:
+  // The legs (from the config's names or detected), each with a joint, in the canonical order
+  // LF, RF, LH, RH; every body's rank is the first leg through it.
+  static std::vector<RawLeg> orderedLegs(const RobotConfig& config, std::vector<RawBody>& raw,
+                                         const std::map<std::string, LinkLocation>& where) {
     std::vector<RawLeg> legs =
         config.legs.empty() ? detectLegs(raw, where) : legsFromConfig(config, raw, where);
     for (const RawLeg& leg : legs) {
@@ -443,9 +484,12 @@ class RobotModelAssembler {
     for (int l = 0; l < static_cast<int>(legs.size()); ++l) {
       for (int b : legs[l].chain) raw[b].rank = std::min(raw[b].rank, l);
     }
+    return legs;
+  }
 
-    // Depth-first order, children sorted by the earliest leg through them: legs come first and
-    // each leg's joints are contiguous.
+  // Depth-first order, children sorted by the earliest leg through them: legs come first and
+  // each leg's joints are contiguous.
+  static std::vector<int> bodyOrder(const std::vector<RawBody>& raw) {
     std::vector<int> order;
     std::vector<int> stack{0};
     while (!stack.empty()) {
@@ -457,64 +501,51 @@ class RobotModelAssembler {
                        [&](int x, int y) { return raw[x].rank < raw[y].rank; });
       for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
     }
-    std::vector<int> index_of(raw.size());
-    for (int i = 0; i < static_cast<int>(order.size()); ++i) index_of[order[i]] = i;
+    return order;
+  }
 
-    RobotModel model;
-    model.name_ = urdf->getName();
-    const int nb = static_cast<int>(order.size());
-    const int nj = nb - 1;
-    model.q_min_ = VectorX::Constant(nj, -kInf);
-    model.q_max_ = VectorX::Constant(nj, kInf);
-    model.v_max_ = VectorX::Constant(nj, kInf);
-    model.tau_max_ = VectorX::Constant(nj, kInf);
-    for (int i = 0; i < nb; ++i) {
-      const RawBody& rb = raw[order[i]];
-      Body body;
-      body.name = rb.links.front().first->name;
-      body.parent = rb.parent < 0 ? -1 : index_of[rb.parent];
-      body.mass = inertia[order[i]].mass;
-      body.com = inertia[order[i]].com;
-      body.I_com = inertia[order[i]].I_com;
-      if (rb.joint) {
-        const urdf::Joint& joint = *rb.joint;
-        body.joint_name = joint.name;
-        body.joint_type =
-            joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-        // The joint origin is given in the parent link's frame, which may be merged into the
-        // parent body.
-        const std::string& parent_link = joint.parent_link_name;
-        const Isometry3 p_T_j =
-            where.at(parent_link).b_T_link * toIsometry(joint.parent_to_joint_origin_transform);
-        body.p_R_j = p_T_j.linear();
-        body.p_p_j = p_T_j.translation();
-        const Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
-        if (!(axis.norm() > 1e-12)) {
-          fail(Kind::kUnsupportedJoint, "joint " + quoted(joint.name) + " has a zero axis");
-        }
-        body.axis = axis.normalized();
-        const int j = i - 1;
-        if (joint.limits) {
-          if (joint.type != urdf::Joint::CONTINUOUS) {
-            model.q_min_(j) = joint.limits->lower;
-            model.q_max_(j) = joint.limits->upper;
-          }
-          // URDF requires effort and velocity; 0 is read as "not given".
-          if (joint.limits->velocity > 0) model.v_max_(j) = joint.limits->velocity;
-          if (joint.limits->effort > 0) model.tau_max_(j) = joint.limits->effort;
-        }
-      }
-      model.bodies_.push_back(std::move(body));
-      model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
-      for (const auto& [link, b_T_link] : rb.links) {
-        model.frames_.push_back({link->name, i, b_T_link});
-        appendCollisionShapes(*link, i, model.numFrames() - 1, b_T_link, model.shapes_);
-      }
-      model.total_mass_ += inertia[order[i]].mass;
+  // Body i of the model and its joint's limits (into model's limit vectors).
+  static Body body(const RawBody& rb, int i, const MergedInertia& inertia,
+                   const std::vector<int>& index_of,
+                   const std::map<std::string, LinkLocation>& where, RobotModel& model) {
+    Body body;
+    body.name = rb.links.front().first->name;
+    body.parent = rb.parent < 0 ? -1 : index_of[rb.parent];
+    body.mass = inertia.mass;
+    body.com = inertia.com;
+    body.I_com = inertia.I_com;
+    if (!rb.joint) return body;
+    const urdf::Joint& joint = *rb.joint;
+    body.joint_name = joint.name;
+    body.joint_type =
+        joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+    // The joint origin is given in the parent link's frame, which may be merged into the
+    // parent body.
+    const std::string& parent_link = joint.parent_link_name;
+    const Isometry3 p_T_j =
+        where.at(parent_link).b_T_link * toIsometry(joint.parent_to_joint_origin_transform);
+    body.p_R_j = p_T_j.linear();
+    body.p_p_j = p_T_j.translation();
+    const Vector3 axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-12)) {
+      fail(Kind::kUnsupportedJoint, "joint " + quoted(joint.name) + " has a zero axis");
     }
+    body.axis = axis.normalized();
+    const int j = i - 1;
+    if (joint.limits) {
+      if (joint.type != urdf::Joint::CONTINUOUS) {
+        model.q_min_(j) = joint.limits->lower;
+        model.q_max_(j) = joint.limits->upper;
+      }
+      // URDF requires effort and velocity; 0 is read as "not given".
+      if (joint.limits->velocity > 0) model.v_max_(j) = joint.limits->velocity;
+      if (joint.limits->effort > 0) model.tau_max_(j) = joint.limits->effort;
+    }
+    return body;
+  }
 
-    model.shape_begin_.push_back(static_cast<int>(model.shapes_.size()));
-
+  static void addLegs(const urdf::ModelInterface& urdf, const std::vector<RawLeg>& legs,
+                      const std::vector<int>& index_of, RobotModel& model) {
     for (const RawLeg& raw_leg : legs) {
       Leg leg;
       leg.name = raw_leg.name;
@@ -522,26 +553,15 @@ class RobotModelAssembler {
       leg.foot_frame = model.findFrame(raw_leg.foot_link);
       leg.foot_body = index_of[raw_leg.raw_body];
       leg.foot_offset = model.frames_[leg.foot_frame].b_T_f.translation();
-      leg.foot_radius = footRadius(*urdf->getLink(raw_leg.foot_link));
+      leg.foot_radius = footRadius(*urdf.getLink(raw_leg.foot_link));
       for (int b : raw_leg.chain) leg.bodies.push_back(index_of[b]);
       std::sort(leg.bodies.begin(), leg.bodies.end());
       for (int b : leg.bodies) leg.joints.push_back(b - 1);
       leg.b_p_hip = model.bodies_[leg.bodies.front()].p_p_j;
       model.legs_.push_back(std::move(leg));
     }
-
-    applyConfig(config, model);
-    model.parameters_ = resolveRobotParameters(model, config);
-    for (int l = 0; l < model.numLegs(); ++l) {
-      const Leg& leg = model.legs_[l];
-      for (std::size_t k = 0; k < leg.joints.size(); ++k) {
-        model.q_nominal_(leg.joints[k]) = model.parameters_.legs[l].nominal_joints(k);
-      }
-    }
-    return model;
   }
 
- private:
   static void applyConfig(const RobotConfig& config, RobotModel& model) {
     const int nj = model.numJoints();
     if (config.default_torque_limit) model.tau_max_.setConstant(*config.default_torque_limit);

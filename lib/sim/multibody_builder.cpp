@@ -192,6 +192,135 @@ void MultiBody::removeFromWorld(btMultiBodyDynamicsWorld& world) {
   impl_->world = nullptr;
 }
 
+namespace {
+
+// The links depth-first from root, so a parent's Bullet index is always below its children's.
+std::vector<Node> depthFirst(const urdf::ModelInterface& model, urdf::LinkConstSharedPtr root) {
+  std::vector<Node> ordered{{root, nullptr, -1}};
+  struct Item {
+    urdf::LinkConstSharedPtr link;
+    urdf::JointConstSharedPtr joint;
+    int parent;
+  };
+  std::vector<Item> todo;
+  for (auto it = root->child_joints.rbegin(); it != root->child_joints.rend(); ++it) {
+    todo.push_back({model.getLink((*it)->child_link_name), *it, -1});
+  }
+  while (!todo.empty()) {
+    const Item item = todo.back();
+    todo.pop_back();
+    const int index = static_cast<int>(ordered.size()) - 1;  // Bullet index of this link
+    ordered.push_back({item.link, item.joint, item.parent});
+    for (auto it = item.link->child_joints.rbegin(); it != item.link->child_joints.rend(); ++it) {
+      todo.push_back({model.getLink((*it)->child_link_name), *it, index});
+    }
+  }
+  return ordered;
+}
+
+// Link i of the btMultiBody and its joint from the parent (a movable one is added to joints).
+void setupLink(btMultiBody& mb, int i, const Node& node, const PrincipalInertia& child,
+               const PrincipalInertia& parent, std::vector<MultiBodyJoint>& joints) {
+  const urdf::Joint& joint = *node.joint;
+  // Joint frame in the parent's CoM frame; the child link frame is the joint frame.
+  const Isometry3 pcom_T_j =
+      parent.link_T_com.inverse() * toIsometry(joint.parent_to_joint_origin_transform);
+  const Matrix3 pcom_R_ccom = pcom_T_j.linear() * child.link_T_com.linear();
+  const btQuaternion rot_parent_to_this = toBt(Quaternion(pcom_R_ccom.transpose()));
+  const btVector3 parent_com_to_pivot = toBt(Vector3(pcom_T_j.translation()));
+  const btVector3 pivot_to_com =
+      toBt(Vector3(child.link_T_com.linear().transpose() * child.link_T_com.translation()));
+  const Vector3 axis = Vector3(joint.axis.x, joint.axis.y, joint.axis.z);
+  const btVector3 axis_com = toBt(Vector3(child.link_T_com.linear().transpose() *
+                                          (axis.norm() > 0 ? axis.normalized() : axis)));
+  const btScalar mass = child.mass;
+  const btVector3 diag = toBt(child.diagonal);
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      mb.setupRevolute(i, mass, diag, node.parent, rot_parent_to_this, axis_com,
+                       parent_com_to_pivot, pivot_to_com, true);
+      break;
+    case urdf::Joint::PRISMATIC:
+      mb.setupPrismatic(i, mass, diag, node.parent, rot_parent_to_this, axis_com,
+                        parent_com_to_pivot, pivot_to_com, true);
+      break;
+    case urdf::Joint::FIXED:
+      mb.setupFixed(i, mass, diag, node.parent, rot_parent_to_this, parent_com_to_pivot,
+                    pivot_to_com);
+      break;
+    default:
+      throw std::invalid_argument("multibody builder: joint '" + joint.name +
+                                  "' is floating or planar, which is not supported");
+  }
+  if (joint.type != urdf::Joint::FIXED) {
+    MultiBodyJoint j;
+    j.name = joint.name;
+    j.link = i;
+    j.prismatic = joint.type == urdf::Joint::PRISMATIC;
+    if (joint.limits) {
+      j.lower = joint.limits->lower;
+      j.upper = joint.limits->upper;
+      j.effort = joint.limits->effort;
+      j.velocity = joint.limits->velocity;
+    }
+    joints.push_back(j);
+  }
+}
+
+// One URDF collision primitive as a Bullet shape (meshes are refused).
+std::unique_ptr<btCollisionShape> collisionShape(const urdf::Geometry& geometry,
+                                                 const std::string& link_name) {
+  switch (geometry.type) {
+    case urdf::Geometry::SPHERE:
+      return std::make_unique<btSphereShape>(static_cast<const urdf::Sphere&>(geometry).radius);
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      return std::make_unique<btBoxShape>(btVector3(box.dim.x / 2, box.dim.y / 2, box.dim.z / 2));
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(geometry);
+      return std::make_unique<btCylinderShapeZ>(btVector3(cyl.radius, cyl.radius, cyl.length / 2));
+    }
+    default:
+      throw std::invalid_argument("multibody builder: link '" + link_name +
+                                  "' has mesh collision geometry; use primitives");
+  }
+}
+
+// A collider per link with collision geometry: the link's primitives in one compound shape.
+void addColliders(btMultiBody& mb, const std::vector<Node>& ordered,
+                  const std::vector<MultiBodyLink>& links, const MultiBodyOptions& options,
+                  std::vector<std::unique_ptr<btCollisionShape>>& shapes,
+                  std::vector<std::unique_ptr<btMultiBodyLinkCollider>>& colliders) {
+  for (std::size_t k = 0; k < ordered.size(); ++k) {
+    const urdf::Link& link = *ordered[k].link;
+    if (link.collision_array.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const auto& collision : link.collision_array) {
+      if (!collision || !collision->geometry) continue;
+      std::unique_ptr<btCollisionShape> shape = collisionShape(*collision->geometry, link.name);
+      const Isometry3 com_T_shape = links[k].com_T_link * toIsometry(collision->origin);
+      compound->addChildShape(toBt(com_T_shape), shape.get());
+      shapes.push_back(std::move(shape));
+    }
+    const int index = links[k].index;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, index);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(options.friction);
+    collider->setRestitution(options.restitution);
+    if (index < 0) {
+      mb.setBaseCollider(collider.get());
+    } else {
+      mb.getLink(index).m_collider = collider.get();
+    }
+    shapes.push_back(std::move(compound));
+    colliders.push_back(std::move(collider));
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<MultiBody> buildMultiBody(std::string_view urdf_text,
                                           const MultiBodyOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parse(urdf_text);
@@ -201,29 +330,7 @@ std::unique_ptr<MultiBody> buildMultiBody(std::string_view urdf_text,
       root->child_joints.front()->type == urdf::Joint::FLOATING) {
     root = model->getLink(root->child_joints.front()->child_link_name);
   }
-
-  // Depth-first, so a parent's Bullet index is always below its children's.
-  std::vector<Node> ordered{{root, nullptr, -1}};
-  {
-    struct Item {
-      urdf::LinkConstSharedPtr link;
-      urdf::JointConstSharedPtr joint;
-      int parent;
-    };
-    std::vector<Item> todo;
-    for (auto it = root->child_joints.rbegin(); it != root->child_joints.rend(); ++it) {
-      todo.push_back({model->getLink((*it)->child_link_name), *it, -1});
-    }
-    while (!todo.empty()) {
-      const Item item = todo.back();
-      todo.pop_back();
-      const int index = static_cast<int>(ordered.size()) - 1;  // Bullet index of this link
-      ordered.push_back({item.link, item.joint, item.parent});
-      for (auto it = item.link->child_joints.rbegin(); it != item.link->child_joints.rend(); ++it) {
-        todo.push_back({model->getLink((*it)->child_link_name), *it, index});
-      }
-    }
-  }
+  const std::vector<Node> ordered = depthFirst(*model, root);
 
   auto result = std::unique_ptr<MultiBody>(new MultiBody());
   MultiBody::Impl& impl = *result->impl_;
@@ -236,54 +343,9 @@ std::unique_ptr<MultiBody> buildMultiBody(std::string_view urdf_text,
   impl.links.push_back({root->name, -1, inertia[0].mass, inertia[0].link_T_com.inverse()});
   for (int i = 0; i < num_links; ++i) {
     const Node& node = ordered[i + 1];
-    const urdf::Joint& joint = *node.joint;
     const PrincipalInertia& child = inertia[i + 1];
-    const PrincipalInertia& parent = inertia[node.parent + 1];
-    // Joint frame in the parent's CoM frame; the child link frame is the joint frame.
-    const Isometry3 pcom_T_j =
-        parent.link_T_com.inverse() * toIsometry(joint.parent_to_joint_origin_transform);
-    const Matrix3 pcom_R_ccom = pcom_T_j.linear() * child.link_T_com.linear();
-    const btQuaternion rot_parent_to_this = toBt(Quaternion(pcom_R_ccom.transpose()));
-    const btVector3 parent_com_to_pivot = toBt(Vector3(pcom_T_j.translation()));
-    const btVector3 pivot_to_com =
-        toBt(Vector3(child.link_T_com.linear().transpose() * child.link_T_com.translation()));
-    const Vector3 axis = Vector3(joint.axis.x, joint.axis.y, joint.axis.z);
-    const btVector3 axis_com = toBt(Vector3(child.link_T_com.linear().transpose() *
-                                            (axis.norm() > 0 ? axis.normalized() : axis)));
-    const btScalar mass = child.mass;
-    const btVector3 diag = toBt(child.diagonal);
-    switch (joint.type) {
-      case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS:
-        impl.mb->setupRevolute(i, mass, diag, node.parent, rot_parent_to_this, axis_com,
-                               parent_com_to_pivot, pivot_to_com, true);
-        break;
-      case urdf::Joint::PRISMATIC:
-        impl.mb->setupPrismatic(i, mass, diag, node.parent, rot_parent_to_this, axis_com,
-                                parent_com_to_pivot, pivot_to_com, true);
-        break;
-      case urdf::Joint::FIXED:
-        impl.mb->setupFixed(i, mass, diag, node.parent, rot_parent_to_this, parent_com_to_pivot,
-                            pivot_to_com);
-        break;
-      default:
-        throw std::invalid_argument("multibody builder: joint '" + joint.name +
-                                    "' is floating or planar, which is not supported");
-    }
-    if (joint.type != urdf::Joint::FIXED) {
-      MultiBodyJoint j;
-      j.name = joint.name;
-      j.link = i;
-      j.prismatic = joint.type == urdf::Joint::PRISMATIC;
-      if (joint.limits) {
-        j.lower = joint.limits->lower;
-        j.upper = joint.limits->upper;
-        j.effort = joint.limits->effort;
-        j.velocity = joint.limits->velocity;
-      }
-      impl.joints.push_back(j);
-    }
-    impl.links.push_back({node.link->name, i, mass, child.link_T_com.inverse()});
+    setupLink(*impl.mb, i, node, child, inertia[node.parent + 1], impl.joints);
+    impl.links.push_back({node.link->name, i, child.mass, child.link_T_com.inverse()});
   }
   impl.mb->finalizeMultiDof();
 
@@ -295,53 +357,8 @@ std::unique_ptr<MultiBody> buildMultiBody(std::string_view urdf_text,
   mb.setCanSleep(false);
   mb.setHasSelfCollision(options.self_collision);
 
-  if (options.colliders) {
-    for (std::size_t k = 0; k < ordered.size(); ++k) {
-      const urdf::Link& link = *ordered[k].link;
-      if (link.collision_array.empty()) continue;
-      auto compound = std::make_unique<btCompoundShape>();
-      for (const auto& collision : link.collision_array) {
-        if (!collision || !collision->geometry) continue;
-        std::unique_ptr<btCollisionShape> shape;
-        switch (collision->geometry->type) {
-          case urdf::Geometry::SPHERE:
-            shape = std::make_unique<btSphereShape>(
-                static_cast<const urdf::Sphere&>(*collision->geometry).radius);
-            break;
-          case urdf::Geometry::BOX: {
-            const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
-            shape = std::make_unique<btBoxShape>(
-                btVector3(box.dim.x / 2, box.dim.y / 2, box.dim.z / 2));
-            break;
-          }
-          case urdf::Geometry::CYLINDER: {
-            const auto& cyl = static_cast<const urdf::Cylinder&>(*collision->geometry);
-            shape = std::make_unique<btCylinderShapeZ>(
-                btVector3(cyl.radius, cyl.radius, cyl.length / 2));
-            break;
-          }
-          default:
-            throw std::invalid_argument("multibody builder: link '" + link.name +
-                                        "' has mesh collision geometry; use primitives");
-        }
-        const Isometry3 com_T_shape = impl.links[k].com_T_link * toIsometry(collision->origin);
-        compound->addChildShape(toBt(com_T_shape), shape.get());
-        impl.shapes.push_back(std::move(shape));
-      }
-      const int index = impl.links[k].index;
-      auto collider = std::make_unique<btMultiBodyLinkCollider>(impl.mb.get(), index);
-      collider->setCollisionShape(compound.get());
-      collider->setFriction(options.friction);
-      collider->setRestitution(options.restitution);
-      if (index < 0) {
-        mb.setBaseCollider(collider.get());
-      } else {
-        mb.getLink(index).m_collider = collider.get();
-      }
-      impl.shapes.push_back(std::move(compound));
-      impl.colliders.push_back(std::move(collider));
-    }
-  }
+  if (options.colliders)
+    addColliders(mb, ordered, impl.links, options, impl.shapes, impl.colliders);
   result->updateLinkTransforms();
   return result;
 }

@@ -204,6 +204,108 @@ void FoxgloveExport::write(const std::string& topic, const char* schema, std::ui
   ++counts_[topic];
 }
 
+// The ground truth as a grid: elevation and friction at the heightfield's nodes.
+void FoxgloveExport::terrain(const fb::Terrain& tr, std::uint64_t t) {
+  const std::uint32_t nx = tr.heights() ? tr.nx() : 0, ny = tr.heights() ? tr.ny() : 0;
+  const fb::Vec2 origin = tr.origin() ? *tr.origin() : fb::Vec2(0.0, 0.0);
+  std::vector<float> friction(std::size_t{nx} * ny, static_cast<float>(tr.friction()));
+  const double r = tr.resolution();
+  if (tr.friction_regions()) {
+    for (const fb::FrictionRegion* region : *tr.friction_regions()) {
+      if (!region->min() || !region->max()) continue;
+      for (std::uint32_t iy = 0; iy < ny; ++iy) {
+        for (std::uint32_t ix = 0; ix < nx; ++ix) {
+          const double x = origin.x() + ix * r, y = origin.y() + iy * r;
+          if (x >= region->min()->x() && x < region->max()->x() && y >= region->min()->y() &&
+              y < region->max()->y())
+            friction[ix + nx * iy] = static_cast<float>(region->friction());
+        }
+      }
+    }
+  }
+  // Nodes become cells centred on them.
+  const Vector3 corner(origin.x() - r / 2, origin.y() - r / 2, 0.0);
+  write("/terrain", kGrid, t,
+        grid(t, corner, r, nx, ny,
+             {{"elevation", tr.heights() ? tr.heights()->data() : nullptr},
+              {"friction", friction.data()}}));
+}
+
+void FoxgloveExport::elevationMap(const fb::ElevationMap& m, std::uint64_t t) {
+  std::vector<std::pair<std::string, const float*>> fields;
+  if (m.layers() != nullptr) {
+    for (const fb::MapLayer* layer : *m.layers())
+      fields.emplace_back(layer->name()->str(), layer->data() ? layer->data()->data() : nullptr);
+  }
+  const Vector3 corner =
+      m.origin() ? Vector3(m.origin()->x(), m.origin()->y(), 0.0) : Vector3::Zero();
+  write("/elevation_map", kGrid, t, grid(t, corner, m.resolution(), m.nx(), m.ny(), fields));
+}
+
+// The optimized and nominal footholds, and the correction between them.
+void FoxgloveExport::footholds(const fb::Footholds& fh, std::uint64_t t) {
+  write("/footholds", kScene, t,
+        sceneUpdate(t, "footholds", kWorld, false,
+                    [&](std::string&, std::string& spheres, std::string&, std::string& lines) {
+                      if (!fh.legs()) return;
+                      std::vector<Vector3> corrections;
+                      for (const fb::LegFoothold* leg : *fh.legs()) {
+                        if (!leg->optimized() || !leg->nominal()) continue;
+                        comma(spheres);
+                        sphere(spheres, at(io::toEigen(*leg->optimized())), 0.04, kFoothold);
+                        comma(spheres);
+                        sphere(spheres, at(io::toEigen(*leg->nominal())), 0.025, kNominal);
+                        corrections.push_back(io::toEigen(*leg->nominal()));
+                        corrections.push_back(io::toEigen(*leg->optimized()));
+                      }
+                      if (!corrections.empty()) line(lines, 2, corrections, 0.005, kNominal);
+                    }));
+}
+
+void FoxgloveExport::swings(const fb::SwingTrajectories& sw, std::uint64_t t) {
+  write("/swing", kScene, t,
+        sceneUpdate(t, "swing", kWorld, false,
+                    [&](std::string&, std::string&, std::string&, std::string& lines) {
+                      if (!sw.legs()) return;
+                      for (const fb::SwingTrajectory* leg : *sw.legs()) {
+                        if (!leg->trajectory()) continue;
+                        comma(lines);
+                        line(lines, 0, samplePath(*leg->trajectory(), options_.path_dt), 0.01,
+                             kSwing);
+                      }
+                    }));
+}
+
+// The CoM plan and its ZMP.
+void FoxgloveExport::motionPlan(const fb::MotionPlan& plan, std::uint64_t t) {
+  write("/com_plan", kScene, t,
+        sceneUpdate(t, "com_plan", kWorld, false,
+                    [&](std::string&, std::string&, std::string&, std::string& lines) {
+                      if (!plan.trajectory()) return;
+                      line(lines, 0, samplePath(*plan.trajectory(), options_.path_dt), 0.01,
+                           kComPlan);
+                      lines += ',';
+                      line(lines, 0, zmpPath(plan, options_.path_dt), 0.01, kZmp);
+                    }));
+}
+
+// The support polygon in force at the frame's stamp.
+void FoxgloveExport::support(const fb::ContactSchedule& cs, double stamp, std::uint64_t t) {
+  const fb::SupportPolygon* s = supportAt(cs.support(), stamp);
+  write("/support", kScene, t,
+        sceneUpdate(t, "support", kWorld, false,
+                    [&](std::string&, std::string& spheres, std::string&, std::string& lines) {
+                      if (!s || !s->vertices()) return;
+                      std::vector<Vector3> vs;
+                      for (const fb::Vec3* v : *s->vertices()) vs.push_back(io::toEigen(*v));
+                      if (vs.size() == 1) {
+                        sphere(spheres, at(vs[0]), 0.03, kSupport);
+                      } else if (!vs.empty()) {
+                        line(lines, vs.size() == 2 ? 0 : 1, vs, 0.012, kSupport);
+                      }
+                    }));
+}
+
 void FoxgloveExport::add(const io::Frame& f) {
   const std::uint64_t t = logTime(f.stamp());
   const std::string type(io::payloadName(f.type()));
@@ -224,111 +326,24 @@ void FoxgloveExport::add(const io::Frame& f) {
     case fb::Payload::RobotState:
       if (robot_) robotState(*root.payload_as_RobotState(), t);
       break;
-    case fb::Payload::Terrain: {
-      const fb::Terrain& tr = *root.payload_as_Terrain();
-      const std::uint32_t nx = tr.heights() ? tr.nx() : 0, ny = tr.heights() ? tr.ny() : 0;
-      const fb::Vec2 origin = tr.origin() ? *tr.origin() : fb::Vec2(0.0, 0.0);
-      std::vector<float> friction(std::size_t{nx} * ny, static_cast<float>(tr.friction()));
-      const double r = tr.resolution();
-      if (tr.friction_regions()) {
-        for (const fb::FrictionRegion* region : *tr.friction_regions()) {
-          if (!region->min() || !region->max()) continue;
-          for (std::uint32_t iy = 0; iy < ny; ++iy) {
-            for (std::uint32_t ix = 0; ix < nx; ++ix) {
-              const double x = origin.x() + ix * r, y = origin.y() + iy * r;
-              if (x >= region->min()->x() && x < region->max()->x() && y >= region->min()->y() &&
-                  y < region->max()->y())
-                friction[ix + nx * iy] = static_cast<float>(region->friction());
-            }
-          }
-        }
-      }
-      // Nodes become cells centred on them.
-      const Vector3 corner(origin.x() - r / 2, origin.y() - r / 2, 0.0);
-      write("/terrain", kGrid, t,
-            grid(t, corner, r, nx, ny,
-                 {{"elevation", tr.heights() ? tr.heights()->data() : nullptr},
-                  {"friction", friction.data()}}));
+    case fb::Payload::Terrain:
+      terrain(*root.payload_as_Terrain(), t);
       break;
-    }
-    case fb::Payload::ElevationMap: {
-      const fb::ElevationMap& m = *root.payload_as_ElevationMap();
-      std::vector<std::pair<std::string, const float*>> fields;
-      if (m.layers() != nullptr) {
-        for (const fb::MapLayer* layer : *m.layers())
-          fields.emplace_back(layer->name()->str(),
-                              layer->data() ? layer->data()->data() : nullptr);
-      }
-      const Vector3 corner =
-          m.origin() ? Vector3(m.origin()->x(), m.origin()->y(), 0.0) : Vector3::Zero();
-      write("/elevation_map", kGrid, t, grid(t, corner, m.resolution(), m.nx(), m.ny(), fields));
+    case fb::Payload::ElevationMap:
+      elevationMap(*root.payload_as_ElevationMap(), t);
       break;
-    }
-    case fb::Payload::Footholds: {
-      const fb::Footholds& fh = *root.payload_as_Footholds();
-      write("/footholds", kScene, t,
-            sceneUpdate(t, "footholds", kWorld, false,
-                        [&](std::string&, std::string& spheres, std::string&, std::string& lines) {
-                          if (!fh.legs()) return;
-                          std::vector<Vector3> corrections;
-                          for (const fb::LegFoothold* leg : *fh.legs()) {
-                            if (!leg->optimized() || !leg->nominal()) continue;
-                            comma(spheres);
-                            sphere(spheres, at(io::toEigen(*leg->optimized())), 0.04, kFoothold);
-                            comma(spheres);
-                            sphere(spheres, at(io::toEigen(*leg->nominal())), 0.025, kNominal);
-                            corrections.push_back(io::toEigen(*leg->nominal()));
-                            corrections.push_back(io::toEigen(*leg->optimized()));
-                          }
-                          if (!corrections.empty()) line(lines, 2, corrections, 0.005, kNominal);
-                        }));
+    case fb::Payload::Footholds:
+      footholds(*root.payload_as_Footholds(), t);
       break;
-    }
-    case fb::Payload::SwingTrajectories: {
-      const fb::SwingTrajectories& sw = *root.payload_as_SwingTrajectories();
-      write("/swing", kScene, t,
-            sceneUpdate(t, "swing", kWorld, false,
-                        [&](std::string&, std::string&, std::string&, std::string& lines) {
-                          if (!sw.legs()) return;
-                          for (const fb::SwingTrajectory* leg : *sw.legs()) {
-                            if (!leg->trajectory()) continue;
-                            comma(lines);
-                            line(lines, 0, samplePath(*leg->trajectory(), options_.path_dt), 0.01,
-                                 kSwing);
-                          }
-                        }));
+    case fb::Payload::SwingTrajectories:
+      swings(*root.payload_as_SwingTrajectories(), t);
       break;
-    }
-    case fb::Payload::MotionPlan: {
-      const fb::MotionPlan& plan = *root.payload_as_MotionPlan();
-      write("/com_plan", kScene, t,
-            sceneUpdate(t, "com_plan", kWorld, false,
-                        [&](std::string&, std::string&, std::string&, std::string& lines) {
-                          if (!plan.trajectory()) return;
-                          line(lines, 0, samplePath(*plan.trajectory(), options_.path_dt), 0.01,
-                               kComPlan);
-                          lines += ',';
-                          line(lines, 0, zmpPath(plan, options_.path_dt), 0.01, kZmp);
-                        }));
+    case fb::Payload::MotionPlan:
+      motionPlan(*root.payload_as_MotionPlan(), t);
       break;
-    }
-    case fb::Payload::ContactSchedule: {
-      const fb::ContactSchedule& cs = *root.payload_as_ContactSchedule();
-      const fb::SupportPolygon* s = supportAt(cs.support(), f.stamp());
-      write("/support", kScene, t,
-            sceneUpdate(t, "support", kWorld, false,
-                        [&](std::string&, std::string& spheres, std::string&, std::string& lines) {
-                          if (!s || !s->vertices()) return;
-                          std::vector<Vector3> vs;
-                          for (const fb::Vec3* v : *s->vertices()) vs.push_back(io::toEigen(*v));
-                          if (vs.size() == 1) {
-                            sphere(spheres, at(vs[0]), 0.03, kSupport);
-                          } else if (!vs.empty()) {
-                            line(lines, vs.size() == 2 ? 0 : 1, vs, 0.012, kSupport);
-                          }
-                        }));
+    case fb::Payload::ContactSchedule:
+      support(*root.payload_as_ContactSchedule(), f.stamp(), t);
       break;
-    }
     default:
       break;
   }

@@ -44,6 +44,12 @@ class FoxgloveExport {
   void write(const std::string& topic, const char* schema, std::uint64_t time,
              const std::string& json);
   void robotState(const fb::RobotState& s, std::uint64_t time);
+  void terrain(const fb::Terrain& terrain, std::uint64_t time);
+  void elevationMap(const fb::ElevationMap& map, std::uint64_t time);
+  void footholds(const fb::Footholds& footholds, std::uint64_t time);
+  void swings(const fb::SwingTrajectories& swings, std::uint64_t time);
+  void motionPlan(const fb::MotionPlan& plan, std::uint64_t time);
+  void support(const fb::ContactSchedule& schedule, double stamp, std::uint64_t time);
 
   McapWriter& writer_;
   FoxgloveOptions options_;

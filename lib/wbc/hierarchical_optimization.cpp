@@ -280,6 +280,117 @@ qp::QpStatus HierarchicalOptimization::solveHard(const Level& level, LevelReport
   return status;
 }
 
+bool HierarchicalOptimization::refineUnconstrained(int nz, int mi, int mc, double rho) {
+  // No active rows: the regularized solution is the least-squares one up to O(ρ/σ²). One
+  // step of iterative refinement with the factor at hand, p += (H₀ + ρ I_z)⁻¹ ρ (z, 0),
+  // shrinks that to O(ρ²/σ⁴) for O(n²), instead of the QRs of polish.
+  const int nq = nz + mi;
+  const auto C = C_.topLeftCorner(mc, nq);
+  const auto d = d_.head(mc);
+  const auto p_gi = sol_.head(nq);
+  auto p = p_.head(nq);
+  p.setZero();
+  p.head(nz) = rho * p_gi.head(nz);
+  const auto L = factor_.L();
+  L.triangularView<Eigen::Lower>().solveInPlace(p);
+  L.transpose().triangularView<Eigen::Upper>().solveInPlace(p);
+  p += p_gi;
+  auto viol = viol_.head(mc);
+  viol.noalias() = C * p;
+  viol -= d;
+  const double p_norm = p.norm();
+  for (int j = 0; j < mc; ++j) {
+    if (viol(j) > 1e-10 * (1.0 + std::abs(d(j)) + C.row(j).norm() * p_norm)) return false;
+  }
+  sol_.head(nq) = p;
+  return true;
+}
+
+bool HierarchicalOptimization::nearestFacePoint(int nz, int mi, int mc, int qe, int q, double scale,
+                                                int& rank) {
+  const int nq = nz + mi;
+  const auto C = C_.topLeftCorner(mc, nq);
+  const auto d = d_.head(mc);
+  const auto B = B_.topLeftCorner(qe, nz);
+  const auto r = r_.head(qe);
+  const auto p_gi = sol_.head(nq);
+  auto CAt = CAt_.topLeftCorner(nq, qe + q);
+  auto residual = face_residual_.head(qe + q);
+  for (int i = 0; i < qe; ++i) {
+    CAt.col(i).head(nz) = B.row(i).transpose();
+    CAt.col(i).tail(mi).setZero();
+    residual(i) = r(i) - B.row(i).dot(p_gi.head(nz));
+  }
+  for (int i = 0; i < q; ++i) {
+    CAt.col(qe + i) = C.row(active_rows_(i)).transpose();
+    residual(qe + i) = d(active_rows_(i)) - C.row(active_rows_(i)).dot(p_gi);
+  }
+  rank = qr_face_.compute(CAt, settings_.rank_tolerance);
+  auto p0 = p0_.head(nq);
+  // Dependent active rows must agree with the independent ones (they do, up to rounding, for
+  // the active set of a feasible point).
+  const double inconsistency = qr_face_.minimumNormSolveTransposed(residual, p0);
+  if (inconsistency > 1e-9 * scale) return false;
+  p0 += p_gi;
+  return true;
+}
+
+void HierarchicalOptimization::leastSquaresOnFace(int nz, int mi, int mo, int rank) {
+  const int nq = nz + mi;
+  const auto B = B_.topLeftCorner(mo, nz);
+  const auto r = r_.head(mo);
+  const auto p0 = p0_.head(nq);
+  auto p = p_.head(nq);
+  p = p0;
+  const int k = nq - rank;
+  if (k <= 0) return;
+  auto NA = NA_.topLeftCorner(nq, k);
+  qr_face_.rangeComplement(NA);
+  auto M = M_.topLeftCorner(mo + mi, k);
+  M.topRows(mo).noalias() = B * NA.topRows(nz);
+  M.bottomRows(mi) = NA.bottomRows(mi);
+  auto rhs = rhs_.head(mo + mi);
+  rhs.head(mo) = r;
+  rhs.head(mo).noalias() -= B * p0.head(nz);
+  rhs.tail(mi) = -p0.tail(mi);
+  // M Π = Q [R₁₁ R₁₂; 0 0]: the least-squares t solve [R₁₁ R₁₂] Πᵀt = (Qᵀ rhs)₁, and the
+  // minimum-norm one of those comes from the QR of [R₁₁ R₁₂]ᵀ.
+  const int rank_ls = qr_ls_.compute(M, settings_.rank_tolerance);
+  qr_ls_.applyQt(rhs);
+  auto R = M_.topLeftCorner(rank_ls, k);  // M is factorized: its storage holds R now
+  qr_ls_.copyR(R);
+  auto Rt = Rt_.topLeftCorner(k, rank_ls);
+  Rt = R.transpose();
+  qr_min_.compute(Rt, 0.0);
+  auto u_permuted = u_.head(k);
+  qr_min_.minimumNormSolveTransposed(rhs.head(rank_ls), u_permuted);
+  auto u = t_.head(k);
+  for (int i = 0; i < k; ++i) u(qr_ls_.permutation(i)) = u_permuted(i);
+  p.noalias() += NA * u;
+}
+
+bool HierarchicalOptimization::joinViolatedRows(int nq, int mc, int& q) {
+  const auto C = C_.topLeftCorner(mc, nq);
+  const auto d = d_.head(mc);
+  const auto p = p_.head(nq);
+  auto viol = viol_.head(mc);
+  viol.noalias() = C * p;
+  viol -= d;
+  const double p_norm = p.norm();
+  bool feasible = true;
+  for (int j = 0; j < mc; ++j) {
+    const double tol = 1e-10 * (1.0 + std::abs(d(j)) + C.row(j).norm() * p_norm);
+    if (viol(j) > tol) {
+      feasible = false;
+      if (!is_active_(j)) {
+        is_active_(j) = 1;
+        active_rows_(q++) = j;
+      }
+    }
+  }
+  return feasible;
+}
+
 bool HierarchicalOptimization::polish(int me, int nz, int mi, int mc, bool hard_equalities,
                                       double rho) {
   // The face {p = (z, v) : C_A p = d_A} of the active rows A (and of B z = r when the
@@ -292,7 +403,6 @@ bool HierarchicalOptimization::polish(int me, int nz, int mi, int mc, bool hard_
   const int nq = nz + mi;
   const int mo = hard_equalities ? 0 : me;  // objective rows of B
   const int qe = hard_equalities ? me : 0;  // face rows of B
-  const auto C = C_.topLeftCorner(mc, nq);
   const auto d = d_.head(mc);
   const auto B = B_.topLeftCorner(me, nz);
   const auto r = r_.head(me);
@@ -307,96 +417,16 @@ bool HierarchicalOptimization::polish(int me, int nz, int mi, int mc, bool hard_
     is_active_(j) = qp_.isInequalityActive(j) ? 1 : 0;
     if (is_active_(j)) active_rows_(q++) = j;
   }
-  const auto p_gi = sol_.head(nq);
-  if (q == 0 && qe == 0) {
-    // No active rows: the regularized solution is the least-squares one up to O(ρ/σ²). One
-    // step of iterative refinement with the factor at hand, p += (H₀ + ρ I_z)⁻¹ ρ (z, 0),
-    // shrinks that to O(ρ²/σ⁴) for O(n²), instead of the QRs below.
-    auto p = p_.head(nq);
-    p.setZero();
-    p.head(nz) = rho * p_gi.head(nz);
-    const auto L = factor_.L();
-    L.triangularView<Eigen::Lower>().solveInPlace(p);
-    L.transpose().triangularView<Eigen::Upper>().solveInPlace(p);
-    p += p_gi;
-    auto viol = viol_.head(mc);
-    viol.noalias() = C * p;
-    viol -= d;
-    const double p_norm = p.norm();
-    for (int j = 0; j < mc; ++j) {
-      if (viol(j) > 1e-10 * (1.0 + std::abs(d(j)) + C.row(j).norm() * p_norm)) return false;
-    }
-    sol_.head(nq) = p;
-    return true;
-  }
-  const double f_regularized = objective(p_gi);
+  if (q == 0 && qe == 0) return refineUnconstrained(nz, mi, mc, rho);
+  const double f_regularized = objective(sol_.head(nq));
   double scale = 1.0 + (mc > 0 ? d.cwiseAbs().maxCoeff() : 0.0);
   if (qe > 0) scale += r.cwiseAbs().maxCoeff();
   for (int round = 0; round < settings_.polish_rounds; ++round) {
-    auto CAt = CAt_.topLeftCorner(nq, qe + q);
-    auto residual = face_residual_.head(qe + q);
-    for (int i = 0; i < qe; ++i) {
-      CAt.col(i).head(nz) = B.row(i).transpose();
-      CAt.col(i).tail(mi).setZero();
-      residual(i) = r(i) - B.row(i).dot(p_gi.head(nz));
-    }
-    for (int i = 0; i < q; ++i) {
-      CAt.col(qe + i) = C.row(active_rows_(i)).transpose();
-      residual(qe + i) = d(active_rows_(i)) - C.row(active_rows_(i)).dot(p_gi);
-    }
-    const int rank = qr_face_.compute(CAt, settings_.rank_tolerance);
-    auto p0 = p0_.head(nq);
-    // Dependent active rows must agree with the independent ones (they do, up to rounding, for
-    // the active set of a feasible point).
-    const double inconsistency = qr_face_.minimumNormSolveTransposed(residual, p0);
-    if (inconsistency > 1e-9 * scale) return false;
-    p0 += p_gi;
-
-    auto p = p_.head(nq);
-    p = p0;
-    const int k = nq - rank;
-    if (k > 0) {
-      auto NA = NA_.topLeftCorner(nq, k);
-      qr_face_.rangeComplement(NA);
-      auto M = M_.topLeftCorner(mo + mi, k);
-      M.topRows(mo).noalias() = B.topRows(mo) * NA.topRows(nz);
-      M.bottomRows(mi) = NA.bottomRows(mi);
-      auto rhs = rhs_.head(mo + mi);
-      rhs.head(mo) = r.head(mo);
-      rhs.head(mo).noalias() -= B.topRows(mo) * p0.head(nz);
-      rhs.tail(mi) = -p0.tail(mi);
-      // M Π = Q [R₁₁ R₁₂; 0 0]: the least-squares t solve [R₁₁ R₁₂] Πᵀt = (Qᵀ rhs)₁, and the
-      // minimum-norm one of those comes from the QR of [R₁₁ R₁₂]ᵀ.
-      const int rank_ls = qr_ls_.compute(M, settings_.rank_tolerance);
-      qr_ls_.applyQt(rhs);
-      auto R = M_.topLeftCorner(rank_ls, k);  // M is factorized: its storage holds R now
-      qr_ls_.copyR(R);
-      auto Rt = Rt_.topLeftCorner(k, rank_ls);
-      Rt = R.transpose();
-      qr_min_.compute(Rt, 0.0);
-      auto u_permuted = u_.head(k);
-      qr_min_.minimumNormSolveTransposed(rhs.head(rank_ls), u_permuted);
-      auto u = t_.head(k);
-      for (int i = 0; i < k; ++i) u(qr_ls_.permutation(i)) = u_permuted(i);
-      p.noalias() += NA * u;
-    }
-
-    // Rows of C the polished point violates join the active set for the next round.
-    auto viol = viol_.head(mc);
-    viol.noalias() = C * p;
-    viol -= d;
-    const double p_norm = p.norm();
-    bool feasible = true;
-    for (int j = 0; j < mc; ++j) {
-      const double tol = 1e-10 * (1.0 + std::abs(d(j)) + C.row(j).norm() * p_norm);
-      if (viol(j) > tol) {
-        feasible = false;
-        if (!is_active_(j)) {
-          is_active_(j) = 1;
-          active_rows_(q++) = j;
-        }
-      }
-    }
+    int rank = 0;
+    if (!nearestFacePoint(nz, mi, mc, qe, q, scale, rank)) return false;
+    leastSquaresOnFace(nz, mi, mo, rank);
+    const auto p = p_.head(nq);
+    bool feasible = joinViolatedRows(nq, mc, q);
     if (feasible && qe > 0) {
       auto e = residual_.head(me);
       e.noalias() = B * p.head(nz);

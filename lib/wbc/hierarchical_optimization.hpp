@@ -164,6 +164,16 @@ class HierarchicalOptimization {
   // Exact optimum on the face of the regularized solution's active rows (see HoSettings);
   // reads and updates sol_. Returns whether it was accepted.
   bool polish(int me, int nz, int mi, int mc, bool hard_equalities, double rho);
+  // Its steps. Without active rows: one step of iterative refinement of sol_ (false when the
+  // refined point leaves the inequalities).
+  bool refineUnconstrained(int nz, int mi, int mc, double rho);
+  // p0_: the face's point nearest the regularized solution, for the first qe rows of B and the
+  // q active rows of C; false when dependent rows disagree. rank: the face's row rank.
+  bool nearestFacePoint(int nz, int mi, int mc, int qe, int q, double scale, int& rank);
+  // p_ = p0_ + N_A t, t the minimum-norm least-squares step on the face.
+  void leastSquaresOnFace(int nz, int mi, int mo, int rank);
+  // Rows of C that p_ violates join the active set (q grows); true when there are none.
+  bool joinViolatedRows(int nq, int mc, int& q);
 
   HoDimensions dims_;
   HoSettings settings_;
