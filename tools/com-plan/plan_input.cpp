@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "common/robot_state_check.hpp"
 #include "stride/gait/gait_scheduler.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/motion/euler_zyx.hpp"
@@ -63,29 +64,7 @@ PlanInputBuilder::PlanInputBuilder(const robot::RobotModel& model)
       p_w_last_stance_(model.numLegs(), Vector3::Zero()) {}
 
 void PlanInputBuilder::checkState(const io::Frame& f) const {
-  const fb::RobotState* s = f.payload<fb::RobotState>();
-  if (s->base_pose() == nullptr) malformed(f, "RobotState without base_pose");
-  const fb::Quat& o = s->base_pose()->orientation();
-  const double n = std::sqrt(o.w() * o.w() + o.x() * o.x() + o.y() * o.y() + o.z() * o.z());
-  if (std::abs(n - 1.0) > 1e-3) {
-    malformed(f, "RobotState base_pose orientation is not a unit quaternion (norm " +
-                     std::to_string(n) + ")");
-  }
-  const auto size = [](const auto* v) { return v == nullptr ? 0u : v->size(); };
-  const unsigned joints = static_cast<unsigned>(model_.numJoints());
-  const unsigned legs = static_cast<unsigned>(model_.numLegs());
-  if (size(s->joint_position()) != 0 && size(s->joint_position()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(size(s->joint_position())) +
-                     " joint positions, the robot " + std::to_string(joints) + " joints");
-  }
-  if (size(s->joint_velocity()) != 0 && size(s->joint_velocity()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(size(s->joint_velocity())) +
-                     " joint velocities, the robot " + std::to_string(joints) + " joints");
-  }
-  if (size(s->feet()) != 0 && size(s->feet()) != legs) {
-    malformed(f, "RobotState has " + std::to_string(size(s->feet())) + " feet, the robot " +
-                     std::to_string(legs) + " legs");
-  }
+  tool::checkRobotState(f, model_, {.base_pose = true, .joint_positions = false, .feet = false});
 }
 
 void PlanInputBuilder::checkSchedule(const io::Frame& f) const {

@@ -6,6 +6,7 @@ add_library(stride_tool STATIC
   inputs.cpp
   option_table.cpp
   robot_source.cpp
+  robot_state_check.cpp
   tool.cpp)
 if(STRIDE_UNITY)  # see the build-time note in the top-level CMakeLists.txt
   set_target_properties(stride_tool PROPERTIES UNITY_BUILD ON

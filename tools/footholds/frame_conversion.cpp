@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "common/robot_state_check.hpp"
 #include "common/tool.hpp"
 #include "stride/map/elevation_map.hpp"
 #include "stride/robot/configuration.hpp"
@@ -22,23 +23,13 @@ fb::Vec3 vec3(const Vector3& v) {
 
 void fillPlannerInput(const io::Frame& frame, const robot::RobotModel& model,
                       foothold::PlannerInput& in) {
+  tool::checkRobotState(frame, model, {.base_pose = true, .joint_positions = false, .feet = true});
   const fb::RobotState& state = *frame.payload<fb::RobotState>();
   const int legs = model.numLegs();
-  if (state.base_pose() == nullptr) malformed(frame, "RobotState without base_pose");
   const fb::Vec3& p = state.base_pose()->position();
   const fb::Quat& q = state.base_pose()->orientation();
   Quaternion w_q_b(q.w(), q.x(), q.y(), q.z());
-  const double norm = w_q_b.norm();
-  if (std::abs(norm - 1.0) > 1e-3) {
-    malformed(frame, "RobotState base_pose.orientation is not a unit quaternion (norm " +
-                         std::to_string(norm) + ")");
-  }
   w_q_b.normalize();
-  const int feet = state.feet() == nullptr ? 0 : static_cast<int>(state.feet()->size());
-  if (feet != legs) {
-    malformed(frame, "RobotState has " + std::to_string(feet) + " feet, the robot " +
-                         std::to_string(legs) + " legs");
-  }
   in.time = frame.stamp();
   in.p_w_base = Vector3(p.x(), p.y(), p.z());
   in.w_q_b = w_q_b;

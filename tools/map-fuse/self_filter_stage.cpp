@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "common/robot_state_check.hpp"
 #include "common/tool.hpp"
 #include "stride/robot/configuration.hpp"
 
@@ -20,18 +21,11 @@ void SelfFilterStage::setModel(const robot::RobotModel& model) {
 
 void SelfFilterStage::addState(const io::Frame& frame) {
   if (model_ == nullptr) return;
+  tool::checkRobotState(frame, *model_,
+                        {.base_pose = false, .joint_positions = true, .feet = false},
+                        " (the self-filter needs them; --no-self-filter maps without it)");
   const fb::RobotState& s = *frame.payload<fb::RobotState>();
   const unsigned joints = static_cast<unsigned>(model_->numJoints());
-  const unsigned given = s.joint_position() != nullptr ? s.joint_position()->size() : 0u;
-  if (given != joints) {
-    throw tool::ToolError(tool::kExitDataError,
-                          "frame " + std::to_string(frame.index()) + " at byte " +
-                              std::to_string(frame.offset()) + ": RobotState has " +
-                              std::to_string(given) + " joint positions, the robot " +
-                              std::to_string(joints) +
-                              " joints (the self-filter needs them; --no-self-filter maps "
-                              "without it)");
-  }
   std::swap(previous_, current_);
   current_.stamp = frame.stamp();
   current_.seen = true;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "common/robot_state_check.hpp"
 #include "stride/common/grid_view.hpp"
 #include "stride/common/polynomial.hpp"
 #include "stride/io/eigen_view.hpp"
@@ -84,37 +85,7 @@ StreamInput::StreamInput(const robot::RobotModel& model)
       u_(VectorX::Zero(model.nv())) {}
 
 void StreamInput::checkState(const io::Frame& f) const {
-  const fb::RobotState* s = f.payload<fb::RobotState>();
-  if (s->base_pose() == nullptr) malformed(f, "RobotState without base_pose");
-  const fb::Quat& o = s->base_pose()->orientation();
-  const double n = std::sqrt(o.w() * o.w() + o.x() * o.x() + o.y() * o.y() + o.z() * o.z());
-  if (!(std::abs(n - 1.0) <= 1e-3)) {
-    malformed(f, "RobotState base_pose orientation is not a unit quaternion (norm " +
-                     std::to_string(n) + ")");
-  }
-  const unsigned joints = static_cast<unsigned>(model_.numJoints());
-  const unsigned legs = static_cast<unsigned>(model_.numLegs());
-  if (sizeOf(s->joint_position()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_position())) +
-                     " joint positions, the robot " + std::to_string(joints) + " joints");
-  }
-  if (sizeOf(s->joint_velocity()) != 0 && sizeOf(s->joint_velocity()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_velocity())) +
-                     " joint velocities, the robot " + std::to_string(joints) + " joints");
-  }
-  if (sizeOf(s->feet()) != 0 && sizeOf(s->feet()) != legs) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->feet())) + " feet, the robot " +
-                     std::to_string(legs) + " legs");
-  }
-  // The reader rejects non-finite numbers already; this keeps a NaN from any other path out of
-  // the controller too.
-  bool finite = std::isfinite(n) && std::isfinite(s->base_pose()->position().x()) &&
-                std::isfinite(s->base_pose()->position().y()) &&
-                std::isfinite(s->base_pose()->position().z());
-  for (double v : *s->joint_position()) finite = finite && std::isfinite(v);
-  if (s->joint_velocity() != nullptr)
-    for (double v : *s->joint_velocity()) finite = finite && std::isfinite(v);
-  if (!finite) malformed(f, "RobotState with a non-finite pose or joint value");
+  tool::checkRobotState(f, model_, {.base_pose = true, .joint_positions = true, .feet = false});
 }
 
 void StreamInput::checkPlan(const io::Frame& f) const {
