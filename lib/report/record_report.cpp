@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "stride/common/euler_zyx.hpp"
+#include "stride/common/polynomial.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/torso_control.hpp"
@@ -74,13 +75,7 @@ struct Trajectory {
       const double tau = t - seg.start;
       for (int d = 0; d < std::min(dimensions, 6); ++d) {
         double pos = 0.0, vel = 0.0, acc = 0.0;
-        for (int j = 0; j <= degree; ++j) {
-          const double c = seg.coefficients[d * (degree + 1) + j];
-          const int power = degree - j;  // highest power first (Eq. 4.3)
-          pos += c * std::pow(tau, power);
-          if (power >= 1) vel += c * power * std::pow(tau, power - 1);
-          if (power >= 2) acc += c * power * (power - 1) * std::pow(tau, power - 2);
-        }
+        evaluatePolynomial(&seg.coefficients[d * (degree + 1)], degree, tau, pos, vel, acc);
         s.position(d) = pos;
         s.velocity(d) = vel;
         s.acceleration(d) = acc;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "stride/common/polynomial.hpp"
 #include "stride/robot/urdf_loader.hpp"
 
 namespace stride::viz {
@@ -67,14 +68,11 @@ bool evaluate(const fb::PiecewisePolynomial& p, double t, VectorX& value, Vector
   if (c == nullptr || c->size() < static_cast<flatbuffers::uoffset_t>(dims * (degree + 1)))
     return false;
   for (int d = 0; d < dims; ++d) {
-    for (int j = 0; j <= degree; ++j) {
-      const double a = c->Get(static_cast<flatbuffers::uoffset_t>(d * (degree + 1) + j));
-      const int power = degree - j;  // highest power first (Eq. 4.3)
-      value(d) += a * std::pow(local, power);
-      if (velocity && power >= 1) (*velocity)(d) += a * power * std::pow(local, power - 1);
-      if (acceleration && power >= 2)
-        (*acceleration)(d) += a * power * (power - 1) * std::pow(local, power - 2);
-    }
+    double v = 0.0, v1 = 0.0, v2 = 0.0;
+    evaluatePolynomial(c->data() + d * (degree + 1), degree, local, v, v1, v2);
+    value(d) = v;
+    if (velocity) (*velocity)(d) = v1;
+    if (acceleration) (*acceleration)(d) = v2;
   }
   return true;
 }
