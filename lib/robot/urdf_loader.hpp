@@ -17,6 +17,7 @@
 // Any problem throws RobotModelError (robot_error.hpp) naming the link, joint or key.
 #include <string_view>
 
+#include "stride/common/friction.hpp"
 #include "stride/robot/robot_model.hpp"
 
 namespace stride::robot {
@@ -24,7 +25,7 @@ namespace stride::robot {
 RobotModel loadRobotModel(std::string_view urdf_text, std::string_view config_text = {});
 
 // Defaults used when the config doesn't give them (documented in README.md).
-inline constexpr double kDefaultFrictionCoefficient = 0.7;
+inline constexpr double kDefaultFrictionCoefficient = stride::kDefaultFrictionCoefficient;
 inline constexpr double kDefaultExtensionMaxFraction = 0.9;  // of the leg's length at q = 0
 inline constexpr double kDefaultExtensionMinFraction = 0.3;
 

@@ -11,12 +11,15 @@
 // |λ_x| ≤ μ λ_z box, slightly outside the cone between the facets).
 #include <Eigen/Core>
 
+#include "stride/common/friction.hpp"
 #include "stride/common/types.hpp"
 
 namespace stride::wbc {
 
 struct FrictionPyramidSettings {
-  double mu = 0.6;                // friction coefficient
+  // The robot model's default too, so a controller without a robot config agrees with
+  // wbc-step, which takes the robot's coefficient.
+  double mu = kDefaultFrictionCoefficient;
   int facets = 4;                 // k ≥ 3
   bool inscribed = true;          // μ' = μ cos(π/k) (true) or μ (false)
   double min_normal_force = 5.0;  // N, f_min ≥ 0

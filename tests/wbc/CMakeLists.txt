@@ -1,7 +1,7 @@
 # The controller's tests run on the example robot through lib/robot; without it only the
 # algorithm tests are built.
 set(wbc_tests null_space_basis_test.cpp friction_pyramid_test.cpp terrain_normal_test.cpp
-              hierarchical_optimization_test.cpp torso_reference_test.cpp)
+              hierarchical_optimization_test.cpp torso_reference_test.cpp config_keys_test.cpp)
 if("robot" IN_LIST STRIDE_MODULES)
   list(APPEND wbc_tests whole_body_controller_test.cpp)
 endif()
