@@ -5,7 +5,9 @@
 #include <limits>
 #include <string>
 
+#include "common/robot_state_check.hpp"
 #include "stride/gait/gait_scheduler.hpp"
+#include "stride/io/eigen_view.hpp"
 #include "stride/motion/euler_zyx.hpp"
 #include "stride/motion/storage_reuse.hpp"
 #include "stride/robot/composite_inertia.hpp"
@@ -15,14 +17,7 @@ namespace stride::complan {
 
 namespace {
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
-
-Vector3 vec(const fb::Vec3& v) {
-  return Vector3(v.x(), v.y(), v.z());
-}
+using tool::malformed;
 
 // A leg's stance index at time t (lib/gait's ContactSchedule::stance): 0 the stance it is in at
 // the schedule's time, m >= 1 the stance after its m-th touch-down from then.
@@ -37,13 +32,6 @@ int stanceIndex(const fb::LegSchedule& leg, double t) {
 }
 
 }  // namespace
-
-Vector3 eulerZyx(const Matrix3& R) {
-  // R = Rz(psi) Ry(theta) Rx(phi): R(2, 0) = -sin(theta), R(1, 0) / R(0, 0) = tan(psi),
-  // R(2, 1) / R(2, 2) = tan(phi).
-  const double theta = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return Vector3(std::atan2(R(1, 0), R(0, 0)), theta, std::atan2(R(2, 1), R(2, 2)));
-}
 
 RobotGeometry robotGeometry(const robot::RobotModel& model) {
   RobotGeometry g;
@@ -76,29 +64,7 @@ PlanInputBuilder::PlanInputBuilder(const robot::RobotModel& model)
       p_w_last_stance_(model.numLegs(), Vector3::Zero()) {}
 
 void PlanInputBuilder::checkState(const io::Frame& f) const {
-  const fb::RobotState* s = f.payload<fb::RobotState>();
-  if (s->base_pose() == nullptr) malformed(f, "RobotState without base_pose");
-  const fb::Quat& o = s->base_pose()->orientation();
-  const double n = std::sqrt(o.w() * o.w() + o.x() * o.x() + o.y() * o.y() + o.z() * o.z());
-  if (std::abs(n - 1.0) > 1e-3) {
-    malformed(f, "RobotState base_pose orientation is not a unit quaternion (norm " +
-                     std::to_string(n) + ")");
-  }
-  const auto size = [](const auto* v) { return v == nullptr ? 0u : v->size(); };
-  const unsigned joints = static_cast<unsigned>(model_.numJoints());
-  const unsigned legs = static_cast<unsigned>(model_.numLegs());
-  if (size(s->joint_position()) != 0 && size(s->joint_position()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(size(s->joint_position())) +
-                     " joint positions, the robot " + std::to_string(joints) + " joints");
-  }
-  if (size(s->joint_velocity()) != 0 && size(s->joint_velocity()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(size(s->joint_velocity())) +
-                     " joint velocities, the robot " + std::to_string(joints) + " joints");
-  }
-  if (size(s->feet()) != 0 && size(s->feet()) != legs) {
-    malformed(f, "RobotState has " + std::to_string(size(s->feet())) + " feet, the robot " +
-                     std::to_string(legs) + " legs");
-  }
+  tool::checkRobotState(f, model_, {.base_pose = true, .joint_positions = false, .feet = false});
 }
 
 void PlanInputBuilder::checkSchedule(const io::Frame& f) const {
@@ -174,7 +140,7 @@ void PlanInputBuilder::checkFootholds(const io::Frame& f) const {
 
 void PlanInputBuilder::measure(const fb::RobotState& s) {
   const fb::Pose& pose = *s.base_pose();
-  const Vector3 p_w_base = vec(pose.position());
+  const Vector3 p_w_base = io::toEigen(pose.position());
   const Quaternion w_q_b(pose.orientation().w(), pose.orientation().x(), pose.orientation().y(),
                          pose.orientation().z());
   robot::setBasePose(p_w_base, w_q_b.normalized(), q_);
@@ -191,7 +157,7 @@ void PlanInputBuilder::measure(const fb::RobotState& s) {
   const bool feet = s.feet() != nullptr && s.feet()->size() > 0;
   for (int l = 0; l < model_.numLegs(); ++l) {
     const fb::Vec3* p = feet ? s.feet()->Get(l)->position() : nullptr;
-    p_w_foot_[l] = p != nullptr ? vec(*p) : robot::getFootPositionWorld(model_, kin_, l);
+    p_w_foot_[l] = p != nullptr ? io::toEigen(*p) : robot::getFootPositionWorld(model_, kin_, l);
   }
 
   // zeta: CoM position and base Euler angles; zeta-dot: the CoM velocity, the joints' share
@@ -201,8 +167,8 @@ void PlanInputBuilder::measure(const fb::RobotState& s) {
   const Vector3 euler = eulerZyx(w_R_b);
   Vector3 v = Vector3::Zero(), omega = Vector3::Zero();
   if (const fb::Twist* t = s.base_twist()) {
-    v = vec(t->linear());
-    omega = vec(t->angular());
+    v = io::toEigen(t->linear());
+    omega = io::toEigen(t->angular());
   }
   robot::baseVelocityFromWorld(q_, v, omega, u_);
   if (s.joint_velocity() != nullptr && s.joint_velocity()->size() > 0) {
@@ -269,7 +235,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
     phase.duration = end - start;
     phase.polygon.clear();
     if (p.vertices() != nullptr) {
-      for (const fb::Vec3* v : *p.vertices()) phase.polygon.push_back(vec(*v));
+      for (const fb::Vec3* v : *p.vertices()) phase.polygon.push_back(io::toEigen(*v));
     }
     phase.stance.clear();
     if (p.legs() == nullptr) continue;
@@ -285,7 +251,7 @@ void PlanInputBuilder::build(const io::Frame& state_frame, const io::Frame& sche
         // Footholds are ground points, the kinematics' feet are foot centres (as measured):
         // the centre stands the foot's radius above its foothold (vertically: within the
         // 2 cm kinematic margin of the normal's direction on slopes up to 30 degrees).
-        const Vector3 target = vec(*footholds->legs()->Get(l)->optimized()) +
+        const Vector3 target = io::toEigen(*footholds->legs()->Get(l)->optimized()) +
                                model_.leg(l).foot_radius * Vector3::UnitZ();
         foot.p_w_foot = target + (m - 1) * (target - p_w_last_stance_[l]);
       } else {

@@ -7,9 +7,15 @@
 #include <csignal>
 #include <iostream>
 
+#include "stride/common/config_error.hpp"
 #include "stride/io/error.hpp"
 
 namespace stride::tool {
+
+void malformed(const io::Frame& frame, const std::string& why) {
+  throw ToolError(kExitDataError, "frame " + std::to_string(frame.index()) + " at byte " +
+                                      std::to_string(frame.offset()) + ": " + why);
+}
 
 void diagnostic(std::string_view tool, std::string_view message) {
   std::string line;
@@ -211,6 +217,9 @@ int Tool::run(int argc, char** argv) {
   } catch (const ToolError& e) {
     diagnostic(name_, e.what());
     return e.exitCode();
+  } catch (const ConfigError& e) {
+    diagnostic(name_, e.what());
+    return kExitUsage;
   } catch (const io::FormatError& e) {
     diagnostic(name_, e.what());
     return kExitDataError;

@@ -5,7 +5,9 @@
 #include <limits>
 #include <string>
 
+#include "common/robot_state_check.hpp"
 #include "stride/common/grid_view.hpp"
+#include "stride/common/polynomial.hpp"
 #include "stride/io/eigen_view.hpp"
 #include "stride/map/elevation_map.hpp"
 #include "stride/robot/configuration.hpp"
@@ -19,18 +21,11 @@ namespace {
 constexpr double kDefaultPeriod = 1.0 / 400.0;  // simulate's default control rate
 constexpr double kMaxPeriod = 0.1;              // a longer gap is a restart, not a period
 
-[[noreturn]] void malformed(const io::Frame& f, const std::string& why) {
-  throw tool::ToolError(tool::kExitDataError, "frame " + std::to_string(f.index()) + " at byte " +
-                                                  std::to_string(f.offset()) + ": " + why);
-}
+using tool::malformed;
 
 template <class V>
 unsigned sizeOf(const V* v) {
   return v == nullptr ? 0u : v->size();
-}
-
-Vector3 vec(const fb::Vec3& v) {
-  return Vector3(v.x(), v.y(), v.z());
 }
 
 void checkPolynomial(const io::Frame& f, const std::string& what, const fb::PiecewisePolynomial* p,
@@ -48,16 +43,6 @@ void checkPolynomial(const io::Frame& f, const std::string& what, const fb::Piec
                        " coefficients, dimensions * (degree + 1) = " + std::to_string(n));
     }
     if (!(s->duration() > 0.0)) malformed(f, what + ": a segment with duration <= 0");
-  }
-}
-
-// value, d/dt and d²/dt² of Σ_j c_j τ^(deg − j) (highest power first) by Horner's scheme.
-void horner(const double* c, int degree, double tau, double& v, double& d1, double& d2) {
-  v = d1 = d2 = 0.0;
-  for (int j = 0; j <= degree; ++j) {
-    d2 = d2 * tau + 2.0 * d1;
-    d1 = d1 * tau + v;
-    v = v * tau + c[j];
   }
 }
 
@@ -84,7 +69,7 @@ bool samplePolynomial(const fb::PiecewisePolynomial& p, double t, int dims, doub
   const double* c = s->coefficients()->data();
   for (int d = 0; d < dims; ++d) {
     double v, d1, d2;
-    horner(c + d * (degree + 1), degree, tau, v, d1, d2);
+    evaluatePolynomial(c + d * (degree + 1), degree, tau, v, d1, d2);
     value[d] = v;
     first[d] = hold ? 0.0 : d1;
     second[d] = hold ? 0.0 : d2;
@@ -100,37 +85,7 @@ StreamInput::StreamInput(const robot::RobotModel& model)
       u_(VectorX::Zero(model.nv())) {}
 
 void StreamInput::checkState(const io::Frame& f) const {
-  const fb::RobotState* s = f.payload<fb::RobotState>();
-  if (s->base_pose() == nullptr) malformed(f, "RobotState without base_pose");
-  const fb::Quat& o = s->base_pose()->orientation();
-  const double n = std::sqrt(o.w() * o.w() + o.x() * o.x() + o.y() * o.y() + o.z() * o.z());
-  if (!(std::abs(n - 1.0) <= 1e-3)) {
-    malformed(f, "RobotState base_pose orientation is not a unit quaternion (norm " +
-                     std::to_string(n) + ")");
-  }
-  const unsigned joints = static_cast<unsigned>(model_.numJoints());
-  const unsigned legs = static_cast<unsigned>(model_.numLegs());
-  if (sizeOf(s->joint_position()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_position())) +
-                     " joint positions, the robot " + std::to_string(joints) + " joints");
-  }
-  if (sizeOf(s->joint_velocity()) != 0 && sizeOf(s->joint_velocity()) != joints) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->joint_velocity())) +
-                     " joint velocities, the robot " + std::to_string(joints) + " joints");
-  }
-  if (sizeOf(s->feet()) != 0 && sizeOf(s->feet()) != legs) {
-    malformed(f, "RobotState has " + std::to_string(sizeOf(s->feet())) + " feet, the robot " +
-                     std::to_string(legs) + " legs");
-  }
-  // The reader rejects non-finite numbers already; this keeps a NaN from any other path out of
-  // the controller too.
-  bool finite = std::isfinite(n) && std::isfinite(s->base_pose()->position().x()) &&
-                std::isfinite(s->base_pose()->position().y()) &&
-                std::isfinite(s->base_pose()->position().z());
-  for (double v : *s->joint_position()) finite = finite && std::isfinite(v);
-  if (s->joint_velocity() != nullptr)
-    for (double v : *s->joint_velocity()) finite = finite && std::isfinite(v);
-  if (!finite) malformed(f, "RobotState with a non-finite pose or joint value");
+  tool::checkRobotState(f, model_, {.base_pose = true, .joint_positions = true, .feet = false});
 }
 
 void StreamInput::checkPlan(const io::Frame& f) const {
@@ -183,12 +138,12 @@ void StreamInput::build(const tool::Tick& tick, wbc::WbcInput& in) {
   const Quaternion w_q_b = Quaternion(pose.orientation().w(), pose.orientation().x(),
                                       pose.orientation().y(), pose.orientation().z())
                                .normalized();
-  robot::setBasePose(vec(pose.position()), w_q_b, q_);
+  robot::setBasePose(io::toEigen(pose.position()), w_q_b, q_);
   for (int j = 0; j < nj; ++j) q_(robot::kNqBase + j) = s.joint_position()->Get(j);
   Vector3 w_v_b = Vector3::Zero(), w_omega_b = Vector3::Zero();
   if (const fb::Twist* tw = s.base_twist()) {
-    w_v_b = vec(tw->linear());
-    w_omega_b = vec(tw->angular());
+    w_v_b = io::toEigen(tw->linear());
+    w_omega_b = io::toEigen(tw->angular());
   }
   robot::baseVelocityFromWorld(q_, w_v_b, w_omega_b, u_);
   for (int j = 0; j < nj; ++j) {
