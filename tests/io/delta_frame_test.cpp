@@ -24,7 +24,7 @@ namespace {
 
 using io::Encoding;
 
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 std::uint32_t bitsOf(float f) {
   std::uint32_t u;
@@ -55,7 +55,7 @@ fb::FrameT movingMap(std::uint64_t seq, int cell_x0, int cell_y0, std::uint32_t 
         const int gx = cell_x0 + static_cast<int>(ix);
         const int gy = cell_y0 + static_cast<int>(iy);
         // Unknown behind the robot (gx < 2), known and smooth elsewhere.
-        layer->data.push_back(gx < 2 ? kNaN : 0.01f * static_cast<float>(gx * gx + 3 * gy) + 0.1f);
+        layer->data.push_back(gx < 2 ? kNaNf : 0.01f * static_cast<float>(gx * gx + 3 * gy) + 0.1f);
       }
     }
     layer->data[layer->data.size() / 2] += change;
