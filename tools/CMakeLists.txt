@@ -31,17 +31,23 @@ foreach(dir IN LISTS tool_dirs)
     message(STATUS "tools/${tool}: skipped (needs modules ${tool_modules_${tool}})")
     continue()
   endif()
+  # Everything but main.cpp goes into ${tool}_objects, which the fuzz targets (tests/fuzz) link
+  # too: they run a tool's code in-process without compiling it a second time.
   file(GLOB tool_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
-  add_executable(${tool} ${tool_sources})
+  list(REMOVE_ITEM tool_sources ${dir}/main.cpp)
+  add_library(${tool}_objects OBJECT ${tool_sources})
   if(STRIDE_UNITY)  # see the build-time note in the top-level CMakeLists.txt
-    set_target_properties(${tool} PROPERTIES UNITY_BUILD ON
+    set_target_properties(${tool}_objects PROPERTIES UNITY_BUILD ON
       UNITY_BUILD_BATCH_SIZE ${STRIDE_UNITY_BATCH_SIZE})
   endif()
-  target_link_libraries(${tool} PRIVATE stride stride_tool)
+  target_link_libraries(${tool}_objects PUBLIC stride stride_tool)
   if(STRIDE_USE_PCH)
-    target_precompile_headers(${tool} REUSE_FROM stride_tool)
+    target_precompile_headers(${tool}_objects REUSE_FROM stride_tool)
   endif()
-  # A tool's own extra link lines (map-fuse: PCD files through stride_pcd) sit in its folder.
+  add_executable(${tool} ${dir}/main.cpp)
+  target_link_libraries(${tool} PRIVATE ${tool}_objects)
+  # A tool's own extra link lines (map-fuse: PCD files through stride_pcd) sit in its folder and
+  # apply to ${tool}_objects.
   if(EXISTS ${dir}/CMakeLists.txt)
     include(${dir}/CMakeLists.txt)
   endif()
