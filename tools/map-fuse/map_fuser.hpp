@@ -1,7 +1,7 @@
 #pragma once
 // map-fuse's state between frames: the robot-centric map, the fusion, the robot self-filter and
 // the cloud filter of lib/map, the cloud waiting for its tick to end, and the emission schedule
-// (a rate chosen from the stamps, never the wall clock). The tool's main.cpp wires it to the
+// (a rate chosen from the stamps, never the wall clock). map-fuse/map_fuse_tool.cpp wires it to the
 // frame loop.
 #include <cstdint>
 #include <optional>
