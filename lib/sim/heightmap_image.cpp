@@ -8,6 +8,7 @@
 #include <png.h>
 
 #include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -74,6 +75,17 @@ HeightmapImage decodeHeightmapImage(std::span<const std::uint8_t> bytes, const s
   const std::size_t stride = png_get_rowbytes(png, info);
   if (png_get_channels(png, info) != 1 || (depth != 8 && depth != 16))
     png_error(png, "heightmap images must be grey with 8 or 16 bits per pixel");
+  // The decoded image is allocated before its data is read: a 70-byte file claiming
+  // 100000 x 100000 pixels took 20 GB and minutes. The bound is the scenario's for the
+  // heightfield itself (64 million nodes).
+  if (static_cast<double>(width) * static_cast<double>(height) > kMaxHeightmapPixels) {
+    // A plain buffer: png_error longjmps, so no destructor would free a std::string here.
+    char message[120];
+    std::snprintf(message, sizeof message,
+                  "image of %zu x %zu pixels exceeds the limit of 64 million pixels", width,
+                  height);
+    png_error(png, message);
+  }
   data.resize(stride * height);
   rows.resize(height);
   for (std::size_t r = 0; r < height; ++r) rows[r] = data.data() + r * stride;

@@ -10,9 +10,13 @@
 
 namespace stride::sim {
 
+// At most this many pixels (the scenario's bound on heightfield nodes).
+inline constexpr double kMaxHeightmapPixels = 64e6;
+
 // Grey 8- or 16-bit images keep their depth; colour images are converted to grey first.
 // Throws std::runtime_error naming `what` (e.g. the file name) when the bytes are not an image
-// libpng can decode or the depth is neither 8 nor 16 bits.
+// libpng can decode, the depth is neither 8 nor 16 bits or the image has more than
+// kMaxHeightmapPixels pixels (checked before anything is allocated for them).
 HeightmapImage decodeHeightmapImage(std::span<const std::uint8_t> bytes, const std::string& what);
 
 }  // namespace stride::sim
