@@ -20,6 +20,13 @@ namespace {
 // before FIELDS crashes the process (fixed upstream after 1.13, PCL pull request 5855). So the
 // header is read here first, line by line as PCL reads it (keywords matched by prefix, blank
 // lines and # comments skipped): it must name x, y and z in FIELDS before it reaches DATA.
+//
+// PCL also allocates WIDTH x HEIGHT points before it reads any data: a 200-byte
+// file claiming a billion points asked for 12 GB. No encoding holds a point in less than
+// 1/kMaxPointsPerByte bytes (ASCII needs a digit per field, binary point_step bytes, LZF expands
+// at most ~90 times), so a header that claims more points than that is refused here.
+constexpr double kMaxPointsPerByte = 128.0;
+
 void checkHeader(const std::string& path) {
   static constexpr const char* kKeys[] = {"VERSION", "SIZE",   "TYPE",   "COUNT",
                                           "WIDTH",   "HEIGHT", "POINTS", "VIEWPOINT"};
@@ -29,14 +36,32 @@ void checkHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   bool x = false, y = false, z = false;
+  double width = 0.0, height = 1.0, points = 0.0;  // as PCL defaults them
   for (int n = 1; std::getline(in, line); ++n) {
     std::istringstream words(line);
     std::string key;
     if (!(words >> key) || key[0] == '#') continue;
     if (starts(key, "DATA")) {
       if (!(x && y && z)) break;
+      std::error_code ec;
+      const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+      const double claimed = std::max(width * height, points);
+      if (!ec && claimed > kMaxPointsPerByte * bytes) {
+        throw std::runtime_error("PCD file '" + path + "': its header claims " +
+                                 std::to_string(static_cast<long long>(claimed)) +
+                                 " points, more than its " +
+                                 std::to_string(static_cast<long long>(bytes)) + " bytes can hold");
+      }
       return;
     }
+    // Read as PCL reads them (unsigned integers); anything else PCL rejects itself.
+    const auto number = [&](double& value) {
+      double v = 0.0;
+      if (words >> v && v >= 0.0) value = v;
+    };
+    if (starts(key, "WIDTH")) number(width);
+    if (starts(key, "HEIGHT")) number(height);
+    if (starts(key, "POINTS")) number(points);
     if (starts(key, "FIELDS") || starts(key, "COLUMNS")) {
       for (std::string f; words >> f;) {
         x |= f == "x";

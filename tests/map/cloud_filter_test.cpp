@@ -4,6 +4,7 @@
 // whole PCD path (file → filter → fusion) against the plane the file was made from.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <string>
@@ -93,6 +94,33 @@ TEST(PcdFile, ReadsWhatPclWrites) {
   no_xyz.push_back(pcl::Intensity());
   ASSERT_EQ(pcl::io::savePCDFileASCII(dir.file("i.pcd"), no_xyz), 0);
   EXPECT_THROW(readPcdFile(dir.file("i.pcd")), std::runtime_error);
+}
+
+TEST(PcdFile, AHeaderClaimingMorePointsThanTheFileHoldsIsRefusedBeforeReading) {
+  // ~200 bytes claiming a billion points: PCL would allocate 12 GB before reading
+  // the data (in every encoding). A header whose points fit is still read.
+  TempDir dir;
+  for (const std::string data : {"ascii", "binary", "binary_compressed"}) {
+    const std::string path = dir.file("huge-" + data + ".pcd");
+    std::ofstream(path) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                           "COUNT 1 1 1\nWIDTH 1000000000\nHEIGHT 1\n"
+                           "VIEWPOINT 0 0 1 1 0 0 0\nPOINTS 1000000000\nDATA "
+                        << data << "\n0.1 0.2 0.3\n";
+    try {
+      readPcdFile(path);
+      FAIL() << data << ": no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("claims 1000000000 points"), std::string::npos)
+          << e.what();
+    }
+  }
+  const std::string ok = dir.file("one.pcd");
+  std::ofstream(ok) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                       "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\n"
+                       "DATA ascii\n0.1 0.2 0.3\n";
+  const PcdCloud one = readPcdFile(ok);
+  ASSERT_EQ(one.points.cols(), 1);
+  EXPECT_FLOAT_EQ(one.points(2, 0), 0.3f);
 }
 
 TEST(CloudFilter, RangeAndWorldBoxKeepExactlyThePointsInside) {
