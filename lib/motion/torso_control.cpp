@@ -24,7 +24,9 @@ TerrainPlane fitCentred(const Vector3* points, int n, MatrixF& F, VectorPsi& psi
     F(i, 1) = points[i].y() - mean.y();
     psi(i) = points[i].z() - mean.z();
   }
-  Eigen::JacobiSVD<MatrixF> svd(F, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Full U and V: Eigen supports thin ones only for a dynamic number of columns (F has 2; a
+  // debug build asserts). U is at most kMaxPlanePoints square, and F^+ psi is the same.
+  Eigen::JacobiSVD<MatrixF> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   svd.setThreshold(1e-9);
   const Eigen::Vector2d ab = svd.solve(psi);
   plane.a = ab(0);
