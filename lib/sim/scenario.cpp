@@ -32,6 +32,9 @@ class Node {
   void allowOnly(std::initializer_list<const char*> allowed) const {
     requireMap();
     for (const auto& kv : node_) {
+      // A complex key (`? [a, b]: 1`) has no name; as<std::string>() would throw yaml-cpp's
+      // bad conversion, which simulate took for an internal error (exit 70).
+      if (!kv.first.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
       const std::string key = kv.first.as<std::string>();
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) ==
           allowed.end()) {

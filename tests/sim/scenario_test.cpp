@@ -137,6 +137,19 @@ TEST(Scenario, EmptyScenarioTakesDefaults) {
   EXPECT_TRUE(s.robot.urdf_text.empty());
 }
 
+TEST(Scenario, AComplexKeyIsAScenarioErrorNotABadConversion) {
+  // The fuzzer's find (tests/fuzz/corpus/scenario/crash-complex-key.yaml): `?   - step: ...`
+  // makes a sequence a key of the top level; yaml-cpp's bad conversion escaped the parser and
+  // simulate exited 70.
+  const ScenarioError e = errorOf("terrain:\n  friction: 0.8\n?   - step: {x: 1, height: 0.1}\n");
+  EXPECT_EQ(e.exitCode(), 64);
+  EXPECT_NE(std::string(e.what()).find("a key must be a plain name"), std::string::npos)
+      << e.what();
+  const ScenarioError nested = errorOf("rates:\n  ? [physics]\n  : 1200\n");
+  EXPECT_EQ(nested.key(), "rates");
+  EXPECT_EQ(nested.exitCode(), 64);
+}
+
 TEST(Scenario, UnknownKeysAreNamed) {
   EXPECT_EQ(errorOf("durration: 3\n").key(), "durration");
   EXPECT_EQ(errorOf("rates: {physics: 1200, contorl: 400}\n").key(), "rates.contorl");
