@@ -33,6 +33,14 @@ if(STRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(STRIDE_FUZZ)
+  # libFuzzer's coverage instrumentation in every object, so the fuzz targets (tests/fuzz) are
+  # guided by the code under test in libstride and the tools, not only by their own file. Only
+  # the fuzz targets link libFuzzer itself (-fsanitize=fuzzer, with its main()); every other
+  # binary keeps its own main, and the sanitizer runtime answers its coverage callbacks.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Build time (issue 2: a clean build on 2 cores under 10 minutes). Most of a TU's time here is
 # Eigen's template instantiation and its debug info, so:

@@ -122,7 +122,8 @@ TEST(FramesBadInput, NaNInAForbiddenField) {
 
 TEST(FramesBadInput, MapLayersOutOfNameOrder) {
   // The fuzzer's find: layers not sorted by their key name (the schema keys them).
-  const std::string path = std::string(STRIDE_SOURCE_DIR) + "/tests/io/corpus/bad_layer_order.strd";
+  const std::string path =
+      std::string(STRIDE_SOURCE_DIR) + "/tests/fuzz/corpus/reader/bad_layer_order.strd";
   const ProcessResult r = frames({"cat", "--json", path});
   expectMalformed(r, 0, 0, "payload.layers[1] \"variance\" is not after \"zlevation\"");
   EXPECT_EQ(r.out, "");

@@ -1,0 +1,14 @@
+// libFuzzer target: com-plan's frame consumer. Every input is a stream (binary or JSON Lines, as
+// the tool detects it) given to the real tool as its FILE; the seeds (corpus/com_plan) are
+// frames cut from a closed-loop record. The tool must answer 0 (a stream it can use) or 65
+// (malformed data, one line), never an internal error (70) or a crash, leak or undefined behaviour.
+#include "com-plan/com_plan_tool.hpp"
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static stride::fuzz::InputFile input("com_plan");
+  const std::string& path = input.write(data, size);
+  const int status = stride::fuzz::runTool(stride::complan::toolMain, {"com-plan", path});
+  stride::fuzz::requireStatus("com-plan", status, {0, 65});
+  return 0;
+}

@@ -1,0 +1,36 @@
+// libFuzzer target: one JSON Lines line through io::JsonParser (strict RFC 8259 syntax plus
+// the documented NaN/Infinity tokens, then the schema). The reader target (reader.cpp) gets
+// here only after a stream's framing; this one spends every input on the line itself, with
+// json.dict's tokens. A line the parser accepts must be a frame checkFrame accepts, and its
+// canonical JSON must parse again to the same JSON (JSON -> binary -> JSON is the identity).
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "stride/io/frame_check.hpp"
+#include "stride/io/json_parser.hpp"
+#include "stride/io/json_writer.hpp"
+
+namespace {
+
+void require(bool ok) {
+  if (!ok) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace stride;
+  static io::JsonParser parser;
+  const std::string line(reinterpret_cast<const char*>(data), size);
+  if (line.find('\0') != std::string::npos) return 0;  // the reader never passes NUL bytes on
+  io::AlignedBytes bytes;
+  if (!parser.parse(line, bytes).empty()) return 0;  // rejected, with a reason: fine
+  require(io::checkFrame({bytes.data(), bytes.size()}).empty());
+  const auto* frame = flatbuffers::GetSizePrefixedRoot<fb::Frame>(bytes.data());
+  const std::string json = io::toJson(*frame);
+  io::AlignedBytes again;
+  require(parser.parse(json, again).empty());
+  require(io::toJson(*flatbuffers::GetSizePrefixedRoot<fb::Frame>(again.data())) == json);
+  return 0;
+}
