@@ -59,6 +59,25 @@ void checkHeader(const std::string& path) {
       double v = 0.0;
       if (words >> v && v >= 0.0) value = v;
     };
+    // PCL reads SIZE and COUNT as unsigned numbers without checking them: COUNT -1 made its
+    // binary reader run off the file (SEGV), COUNT 0 ran the PCD fuzz target out of memory.
+    if (starts(key, "SIZE") || starts(key, "COUNT")) {
+      const bool size = starts(key, "SIZE");
+      for (std::string v; words >> v;) {
+        const bool digits =
+            !v.empty() && v.size() <= 7 &&
+            std::all_of(v.begin(), v.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const long value = digits ? std::stol(v) : -1;
+        const bool ok = size ? (value == 1 || value == 2 || value == 4 || value == 8)
+                             : (value >= 1 && value <= 1000000);
+        if (!ok) {
+          throw std::runtime_error("PCD file '" + path + "': line " + std::to_string(n) + ": " +
+                                   (size ? "SIZE values must be 1, 2, 4 or 8"
+                                         : "COUNT values must be whole numbers from 1 to 1000000"));
+        }
+      }
+      continue;
+    }
     if (starts(key, "WIDTH")) number(width);
     if (starts(key, "HEIGHT")) number(height);
     if (starts(key, "POINTS")) number(points);

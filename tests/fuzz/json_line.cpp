@@ -1,8 +1,8 @@
 // libFuzzer target: one JSON Lines line through io::JsonParser (strict RFC 8259 syntax plus
 // the documented NaN/Infinity tokens, then the schema). The reader target (reader.cpp) gets
 // here only after a stream's framing; this one spends every input on the line itself, with
-// json.dict's tokens. A line the parser accepts must be a frame checkFrame accepts, and its
-// canonical JSON must parse again to the same JSON (JSON -> binary -> JSON is the identity).
+// json.dict's tokens. A line the parser and then checkFrame accept must give canonical JSON
+// that parses again to the same JSON (JSON -> binary -> JSON is the identity).
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -26,7 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (line.find('\0') != std::string::npos) return 0;  // the reader never passes NUL bytes on
   io::AlignedBytes bytes;
   if (!parser.parse(line, bytes).empty()) return 0;  // rejected, with a reason: fine
-  require(io::checkFrame({bytes.data(), bytes.size()}).empty());
+  // The reader checks the frame next (NaN where a finite number is required, layer sizes...):
+  // a frame it refuses, with a reason, is a correct answer too.
+  if (!io::checkFrame({bytes.data(), bytes.size()}).empty()) return 0;
   const auto* frame = flatbuffers::GetSizePrefixedRoot<fb::Frame>(bytes.data());
   const std::string json = io::toJson(*frame);
   io::AlignedBytes again;

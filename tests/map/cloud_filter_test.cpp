@@ -123,6 +123,30 @@ TEST(PcdFile, AHeaderClaimingMorePointsThanTheFileHoldsIsRefusedBeforeReading) {
   EXPECT_FLOAT_EQ(one.points(2, 0), 0.3f);
 }
 
+TEST(PcdFile, SizeAndCountOutsideTheFormatAreRefusedBeforePclReads) {
+  // The fuzzer's finds (tests/fuzz/corpus/pcd/crash-*): PCL took COUNT -1 as unsigned and its
+  // binary reader ran off the file (SEGV); COUNT 0 ran out of memory; SIZE 3 is no type.
+  TempDir dir;
+  const std::string points(36, '\0');  // three points of three float32 zeros
+  for (const std::string& bad :
+       {std::string("SIZE 4 4 4\nCOUNT 1 1 -1"), std::string("SIZE 4 4 4\nCOUNT 0 1 1"),
+        std::string("SIZE 3 4 4\nCOUNT 1 1 1")}) {
+    const std::string path = dir.file("bad.pcd");
+    std::ofstream(path) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\n"
+                        << bad << "\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary\n"
+                        << points;
+    try {
+      readPcdFile(path);
+      FAIL() << bad << ": no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(
+          std::string(e.what()).find(bad.find("SIZE 3") == 0 ? "SIZE values" : "COUNT values"),
+          std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(CloudFilter, RangeAndWorldBoxKeepExactlyThePointsInside) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f);
