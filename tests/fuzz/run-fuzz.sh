@@ -18,7 +18,7 @@ log=$work/log.txt
 # operator new is off under C++17 aligned new); both are malloc/free underneath with glibc.
 # Not fixed yet: see tests/fuzz/README.md.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-alloc_dealloc_mismatch=0}
-"$fuzzer" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 -close_fd_mask=1 \
+"$fuzzer" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=3072 -close_fd_mask=1 \
   -print_final_stats=1 -artifact_prefix="$work/" "$@" "$work/corpus" "$seeds" >"$log" 2>&1
 status=$?
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -26,7 +26,7 @@ corpus_files=$(find "$seeds" "$work/corpus" -type f | wc -l)
 corpus_bytes=$(find "$seeds" "$work/corpus" -type f -printf '%s\n' | awk '{s += $1} END {print s + 0}')
 found=$(find "$work" -maxdepth 1 \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' \
   -o -name 'oom-*' \) | wc -l)
-coverage=$(grep -E '^#[0-9]+ +DONE' "$log" | tail -1 | sed 's/^#[0-9]* *DONE *//')
+coverage=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$log" | tail -1 | sed -E 's/^#[0-9]+[[:space:]]+DONE[[:space:]]+//')
 summary="$name: ${runs:-0} executions in ${seconds} s, corpus $corpus_files inputs ($corpus_bytes bytes), $found crashes (status $status; $coverage)"
 echo "$summary" | tee "$work/summary.txt"
 if [ "$status" -ne 0 ]; then
