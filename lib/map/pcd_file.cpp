@@ -1,6 +1,7 @@
 #include "stride/map/pcd_file.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -36,21 +37,46 @@ void checkHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   bool x = false, y = false, z = false;
+  // Values on the FIELDS, SIZE, TYPE and COUNT lines: PCL indexes the others by the fields
+  // without checking their counts (a header without SIZE and TYPE was a use after free in
+  // PCDReader::read).
+  int fields = 0, sizes = -1, types = -1, counts = -1;
+  const auto values = [](std::istringstream& w) {
+    int k = 0;
+    for (std::string v; w >> v;) ++k;
+    return k;
+  };
   double width = 0.0, height = 1.0, points = 0.0;  // as PCL defaults them
+  std::error_code ec;
+  const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+  // Checked after every WIDTH, HEIGHT and POINTS line.
+  const auto checkClaim = [&] {
+    const double claimed = std::max(width * height, points);
+    if (!ec && claimed > kMaxPointsPerByte * bytes) {
+      char count[32];  // %.0f: a claim may be far beyond any integer type
+      std::snprintf(count, sizeof count, "%.0f", claimed);
+      throw std::runtime_error("PCD file '" + path + "': its header claims " + count +
+                               " points, more than its " +
+                               std::to_string(static_cast<long long>(bytes)) + " bytes can hold");
+    }
+  };
   for (int n = 1; std::getline(in, line); ++n) {
     std::istringstream words(line);
     std::string key;
     if (!(words >> key) || key[0] == '#') continue;
     if (starts(key, "DATA")) {
       if (!(x && y && z)) break;
-      std::error_code ec;
-      const double bytes = static_cast<double>(std::filesystem::file_size(path, ec));
-      const double claimed = std::max(width * height, points);
-      if (!ec && claimed > kMaxPointsPerByte * bytes) {
-        throw std::runtime_error("PCD file '" + path + "': its header claims " +
-                                 std::to_string(static_cast<long long>(claimed)) +
-                                 " points, more than its " +
-                                 std::to_string(static_cast<long long>(bytes)) + " bytes can hold");
+      // Anything else (a line with NUL bytes in it) PCL does not take for the end of the
+      // header: it read on, past what this check saw.
+      if (sizes != fields || types != fields || (counts != -1 && counts != fields)) {
+        throw std::runtime_error("PCD file '" + path + "': line " + std::to_string(n) +
+                                 ": SIZE and TYPE (and COUNT) need one value per field of FIELDS");
+      }
+      std::string type;
+      words >> type;
+      if (key != "DATA" || (type != "ascii" && type != "binary" && type != "binary_compressed")) {
+        throw std::runtime_error("PCD file '" + path + "': line " + std::to_string(n) +
+                                 ": DATA must be ascii, binary or binary_compressed");
       }
       return;
     }
@@ -58,11 +84,17 @@ void checkHeader(const std::string& path) {
     const auto number = [&](double& value) {
       double v = 0.0;
       if (words >> v && v >= 0.0) value = v;
+      checkClaim();
     };
     // PCL reads SIZE and COUNT as unsigned numbers without checking them: COUNT -1 made its
     // binary reader run off the file (SEGV), COUNT 0 ran the PCD fuzz target out of memory.
+    if (starts(key, "TYPE")) {
+      types = values(words);
+      continue;
+    }
     if (starts(key, "SIZE") || starts(key, "COUNT")) {
       const bool size = starts(key, "SIZE");
+      (size ? sizes : counts) = 0;
       for (std::string v; words >> v;) {
         const bool digits =
             !v.empty() && v.size() <= 7 &&
@@ -70,6 +102,7 @@ void checkHeader(const std::string& path) {
         const long value = digits ? std::stol(v) : -1;
         const bool ok = size ? (value == 1 || value == 2 || value == 4 || value == 8)
                              : (value >= 1 && value <= 1000000);
+        ++(size ? sizes : counts);
         if (!ok) {
           throw std::runtime_error("PCD file '" + path + "': line " + std::to_string(n) + ": " +
                                    (size ? "SIZE values must be 1, 2, 4 or 8"
@@ -83,6 +116,7 @@ void checkHeader(const std::string& path) {
     if (starts(key, "POINTS")) number(points);
     if (starts(key, "FIELDS") || starts(key, "COLUMNS")) {
       for (std::string f; words >> f;) {
+        ++fields;
         x |= f == "x";
         y |= f == "y";
         z |= f == "z";
