@@ -18,7 +18,7 @@ log=$work/log.txt
 # operator new is off under C++17 aligned new); both are malloc/free underneath with glibc.
 # Not fixed yet: see tests/fuzz/README.md.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-alloc_dealloc_mismatch=0}
-"$fuzzer" -max_total_time="$seconds" -timeout=120 -rss_limit_mb=3072 -close_fd_mask=1 \
+"$fuzzer" -seed=1 -max_total_time="$seconds" -timeout=120 -rss_limit_mb=3072 -close_fd_mask=1 \
   -print_final_stats=1 -artifact_prefix="$work/" "$@" "$work/corpus" "$seeds" >"$log" 2>&1
 status=$?
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
