@@ -1,7 +1,10 @@
 #include "common/robot_source.hpp"
 
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "stride/io/utf8.hpp"
 #include "stride/robot/robot_error.hpp"
 #include "stride/robot/robot_files.hpp"
 #include "stride/robot/robot_parameters.hpp"
@@ -20,6 +23,15 @@ RobotSource::RobotSource(Tool& tool) {
 std::unique_ptr<robot::RobotModel> loadRobot(const std::string& urdf_text,
                                              const std::string& config_text,
                                              const std::string& what) {
+  // The texts travel in the RobotModel frame, whose strings must be UTF-8: a URDF or config
+  // that is not is bad data here, not an internal error when the frame is built later.
+  for (const auto& [text, name] : {std::pair<const std::string&, const char*>{urdf_text, "URDF"},
+                                   {config_text, "robot config"}}) {
+    if (const auto at = io::firstInvalidUtf8(text)) {
+      throw ToolError(kExitDataError, what + ": the " + name + " is not valid UTF-8 (byte " +
+                                          std::to_string(*at) + ")");
+    }
+  }
   try {
     return std::make_unique<robot::RobotModel>(robot::loadRobotModel(urdf_text, config_text));
   } catch (const robot::RobotModelError& e) {
