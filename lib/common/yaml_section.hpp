@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -76,13 +77,25 @@ class YamlSection {
     if (!value.allFinite()) fail(key, "expected [x, y, z] of finite numbers");
   }
 
+  // The names of this mapping's keys, in file order, for sections whose keys are data (a
+  // robot's leg names). A complex key (`? [a, b]: 1`) has no name: ConfigError, where
+  // as<std::string>() would throw yaml-cpp's bad conversion, an internal error to a tool.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> names;
+    if (!node_ || node_.IsNull()) return names;
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar())
+        throw ConfigError(label_ + ": " + (prefix_.empty() ? "top level" : prefix_) +
+                          ": a key must be a plain name, not a sequence or a mapping");
+      names.push_back(kv.first.Scalar());
+    }
+    return names;
+  }
+
   // Throws ConfigError naming the first key that no read() or section() asked for.
   void finish() const {
-    if (!node_ || node_.IsNull()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+    for (const std::string& key : keys())
       if (seen_.count(key) == 0) fail(key, "unknown key");
-    }
   }
 
   // For values that parse but are out of range: "<label>: key: why".

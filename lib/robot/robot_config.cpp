@@ -14,6 +14,13 @@ namespace {
   throw RobotModelError(RobotModelError::Kind::kInvalidConfig, "robot config: " + message);
 }
 
+// A complex key (`? [a, b]: 1`) has no name: as<std::string>() on it throws yaml-cpp's bad
+// conversion, which a tool would take for an internal error instead of a bad config.
+std::string keyName(const YAML::Node& key) {
+  if (!key.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
+  return key.Scalar();
+}
+
 double positive(const YAML::Node& node, const std::string& key) {
   double value = 0.0;
   try {
@@ -27,14 +34,14 @@ double positive(const YAML::Node& node, const std::string& key) {
 
 std::string footOf(const YAML::Node& entry, const std::string& leg) {
   // `LF: LF_FOOT` and `LF: {foot: LF_FOOT}` are both accepted.
-  if (entry.IsScalar()) return entry.as<std::string>();
+  if (entry.IsScalar()) return entry.Scalar();
   if (entry.IsMap()) {
     for (const auto& kv : entry) {
-      if (kv.first.as<std::string>() != "foot") {
-        fail("unknown key 'legs." + leg + "." + kv.first.as<std::string>() + "' (expected foot)");
+      if (keyName(kv.first) != "foot") {
+        fail("unknown key 'legs." + leg + "." + keyName(kv.first) + "' (expected foot)");
       }
     }
-    if (entry["foot"] && entry["foot"].IsScalar()) return entry["foot"].as<std::string>();
+    if (entry["foot"] && entry["foot"].IsScalar()) return entry["foot"].Scalar();
   }
   fail("'legs." + leg + "' must name a foot link");
 }
@@ -53,18 +60,18 @@ RobotConfig parseRobotConfig(std::string_view yaml_text) {
   if (!root.IsMap()) fail("the top level must be a map");
 
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyName(kv.first);
     const YAML::Node& value = kv.second;
     if (key == "legs") {
       if (!value.IsMap()) fail("'legs' must map leg names to foot links");
       for (const auto& leg : value) {
-        const std::string name = leg.first.as<std::string>();
+        const std::string name = keyName(leg.first);
         config.legs.push_back({name, footOf(leg.second, name)});
       }
     } else if (key == "nominal_stance") {
       if (!value.IsMap()) fail("'nominal_stance' must map leg names to joint lists");
       for (const auto& leg : value) {
-        const std::string name = leg.first.as<std::string>();
+        const std::string name = keyName(leg.first);
         if (!leg.second.IsSequence()) fail("'nominal_stance." + name + "' must be a list");
         std::vector<double> q;
         for (const auto& x : leg.second) {
@@ -82,7 +89,7 @@ RobotConfig parseRobotConfig(std::string_view yaml_text) {
     } else if (key == "leg_extension") {
       if (!value.IsMap()) fail("'leg_extension' must be a map with d_min and d_max");
       for (const auto& item : value) {
-        const std::string sub = item.first.as<std::string>();
+        const std::string sub = keyName(item.first);
         if (sub == "d_min") {
           config.d_min = positive(item.second, "leg_extension.d_min");
         } else if (sub == "d_max") {
@@ -97,7 +104,7 @@ RobotConfig parseRobotConfig(std::string_view yaml_text) {
     } else if (key == "torque_limits") {
       if (!value.IsMap()) fail("'torque_limits' must map joint names (or default) to N m");
       for (const auto& item : value) {
-        const std::string joint = item.first.as<std::string>();
+        const std::string joint = keyName(item.first);
         const double limit = positive(item.second, "torque_limits." + joint);
         if (joint == "default") {
           config.default_torque_limit = limit;

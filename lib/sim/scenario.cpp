@@ -25,6 +25,14 @@ class Node {
   bool isNull() const { return !node_ || node_.IsNull(); }
   const YAML::Node& raw() const { return node_; }
 
+  // The name of one of this mapping's keys. A complex key (`? [a, b]: 1`) has no name, and
+  // as<std::string>() on it throws yaml-cpp's bad conversion, which simulate would take for an
+  // internal error (exit 70) instead of bad data (65).
+  std::string keyName(const YAML::Node& key) const {
+    if (!key.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
+    return key.Scalar();
+  }
+
   void requireMap() const {
     if (!node_.IsMap()) fail("expected a mapping of keys");
   }
@@ -32,10 +40,7 @@ class Node {
   void allowOnly(std::initializer_list<const char*> allowed) const {
     requireMap();
     for (const auto& kv : node_) {
-      // A complex key (`? [a, b]: 1`) has no name; as<std::string>() would throw yaml-cpp's
-      // bad conversion, which simulate took for an internal error (exit 70).
-      if (!kv.first.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyName(kv.first);
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }) ==
           allowed.end()) {
         std::string list;
@@ -290,7 +295,7 @@ void parseTerrain(const Node& n, const Context& ctx, ScenarioTerrain& out) {
       item.requireMap();
       std::string kind;
       for (const auto& kv : item.raw()) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = item.keyName(kv.first);
         if (key == "region") continue;
         if (!kind.empty())
           item.fail("one feature per list item (found " + kind + " and " + key + ")");
@@ -349,7 +354,7 @@ void parseRobot(const Node& n, const Context& ctx, bool load, ScenarioRobot& out
     const Node j = n["joints"];
     j.requireMap();
     for (const auto& kv : j.raw()) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = j.keyName(kv.first);
       out.joints[name] = j[name.c_str()].finite();
     }
   }

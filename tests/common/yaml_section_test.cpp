@@ -46,6 +46,16 @@ TEST(YamlSection, ReadsEveryTypeAndKeepsDefaults) {
   EXPECT_EQ(absent, 9.0);
 }
 
+TEST(YamlSection, KeysAreListedInFileOrderAndAComplexKeyIsAConfigError) {
+  YamlSection root = YamlSection::parse("legs: {RF: 1, LF: 2}\n", "config f.yaml");
+  EXPECT_EQ(root.section("legs").keys(), (std::vector<std::string>{"RF", "LF"}));
+  EXPECT_EQ(errorOf([] { YamlSection::parse("? [a, b]\n: 1\n", "config f.yaml").finish(); }),
+            "config f.yaml: top level: a key must be a plain name, not a sequence or a mapping");
+  EXPECT_EQ(
+      errorOf([] { YamlSection::parse("s: {? [a]: 1}\n", "config f.yaml").section("s").keys(); }),
+      "config f.yaml: s: a key must be a plain name, not a sequence or a mapping");
+}
+
 TEST(YamlSection, EmptyDocumentIsAnEmptyMapping) {
   YamlSection root = YamlSection::parse("", "config e.yaml");
   double a = 3.0;

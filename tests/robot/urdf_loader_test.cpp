@@ -205,6 +205,11 @@ TEST(UrdfLoader, ConfigErrorsNameTheKey) {
   EXPECT_EQ(kind_of("leg_extension: {d_min: 0.6, d_max: 0.5}"), K::kInvalidConfig);
   EXPECT_EQ(kind_of("friction_coefficient: -1"), K::kInvalidConfig);
   EXPECT_EQ(kind_of("legs: [oops"), K::kInvalidConfig);
+  // A complex key has no name (yaml-cpp's bad conversion escaped as an internal error).
+  EXPECT_EQ(kind_of("? [legs]\n: {}\n"), K::kInvalidConfig);
+  EXPECT_EQ(kind_of("legs: {? [LF]: LF_FOOT}"), K::kInvalidConfig);
+  EXPECT_EQ(kind_of("legs: {LF: {? [foot]: LF_FOOT}}"), K::kInvalidConfig);
+  EXPECT_EQ(kind_of("torque_limits: {? [default]: 3}"), K::kInvalidConfig);
   EXPECT_EQ(kind_of("friction_coefficient: 0.5"), K::kInvalidUrdf);  // valid: no error
 }
 

@@ -150,6 +150,18 @@ TEST(Scenario, AComplexKeyIsAScenarioErrorNotABadConversion) {
   EXPECT_EQ(nested.exitCode(), 64);
 }
 
+TEST(Scenario, AComplexKeyInsideAFeatureOrTheJointsIsAScenarioError) {
+  // The second fuzzer find (CI, fuzz.scenario): the same bad conversion, from the loops that
+  // read a feature's kind and the initial joint angles, which took keys without the check.
+  const ScenarioError feature =
+      errorOf("terrain:\n  features:\n    - ? [step]\n      : {x: 1, height: 0.1}\n");
+  EXPECT_EQ(feature.key(), "terrain.features[0]");
+  EXPECT_EQ(feature.exitCode(), 64);
+  const ScenarioError joint = errorOf("robot:\n  joints:\n    ? [LF_HFE]\n    : 0.5\n");
+  EXPECT_EQ(joint.key(), "robot.joints");
+  EXPECT_EQ(joint.exitCode(), 64);
+}
+
 TEST(Scenario, UnknownKeysAreNamed) {
   EXPECT_EQ(errorOf("durration: 3\n").key(), "durration");
   EXPECT_EQ(errorOf("rates: {physics: 1200, contorl: 400}\n").key(), "rates.contorl");

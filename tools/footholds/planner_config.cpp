@@ -52,20 +52,14 @@ void readConfig(const std::string& path, ToolConfig& config) {
   // Leg names are the robot's, known only once the stream's RobotModel arrives: keys here
   // are checked against it then (an unknown leg name is a usage error then).
   {
-    const YAML::Node file = YAML::LoadFile(path);
-    const YAML::Node offsets =
-        file["footholds"] ? file["footholds"]["default_offset"] : YAML::Node();
     tool::YamlSection off = fh.section("default_offset");
-    if (offsets && offsets.IsMap()) {
-      for (const auto& kv : offsets) {
-        const std::string leg = kv.first.as<std::string>();
-        tool::YamlSection one = off.section(leg);
-        Position xy = Position::Zero();
-        one.read("x", xy.x());
-        one.read("y", xy.y());
-        one.finish();
-        config.default_offset[leg] = xy;
-      }
+    for (const std::string& leg : off.keys()) {
+      tool::YamlSection one = off.section(leg);
+      Position xy = Position::Zero();
+      one.read("x", xy.x());
+      one.read("y", xy.y());
+      one.finish();
+      config.default_offset[leg] = xy;
     }
     off.finish();
   }

@@ -1,0 +1,4 @@
+terrain:
+  features:
+    - ? [step]
+      : {x: 1, height: 0.1}

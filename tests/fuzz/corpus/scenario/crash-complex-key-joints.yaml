@@ -1,0 +1,4 @@
+robot:
+  joints:
+    ? [LF_HFE]
+    : 0.5

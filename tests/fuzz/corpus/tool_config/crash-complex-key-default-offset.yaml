@@ -1,0 +1,4 @@
+footholds:
+  default_offset:
+    ? [LF]
+    : {x: 0.1}
