@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace stride::map {
 
 namespace {
@@ -117,6 +119,67 @@ double SurfaceNormalEstimator::prefixSums(const Eigen::Ref<const Layer>& elevati
   return h_ref;
 }
 
+double SurfaceNormalEstimator::paraboloidCurvature(const Eigen::Ref<const Layer>& elevation, int ix,
+                                                   int iy, const Eigen::Vector3d& n,
+                                                   const Eigen::Matrix3d& C,
+                                                   const Eigen::Vector3d& q_mean) const {
+  // Least squares of a_j = c + g1 t1_j + g2 t2_j + κ u_j over the disc's points p_j, with
+  // q_j = p_j − p_c (cells), a_j = n·q_j the height above the tangent plane at the cell,
+  // t_j = T q_j the position within it (T = [t1 t2]ᵀ) and u_j = (|q_j|² − a_j²)/2. The tilt
+  // terms keep the PCA normal's own error (a tilt of order (r/R)² on a sphere) out of κ:
+  // without them the disc, lopsided in the tangent frame on a slope, turned that tilt into a
+  // few % of 1/R. By the Frisch–Waugh theorem κ is u's coefficient after both sides are
+  // centred and u is regressed on t: κ = cov(u, a) / (var u − cov(t, u)ᵀ cov(t)⁻¹ cov(t, u)).
+  // Since n is an eigenvector of C = cov(q), cov(t, a) = T C n = 0, and cov(t) = T C Tᵀ,
+  // cov(u, a) = n·cov(q, u), cov(t, u) = T cov(q, u): only Σu, Σu² and Σq u need a pass over
+  // the disc's points (its moments up to the fourth would need 25 more prefix sums per cell).
+  const int nx = static_cast<int>(elevation.rows());
+  const int ny = static_cast<int>(elevation.cols());
+  const float hc = elevation(ix, iy);
+  const double inv_res = 1.0 / resolution_;
+  double su = 0.0, suu = 0.0;
+  Eigen::Vector3d squ = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int dy = -rows_; dy <= rows_; ++dy) {
+    const int y = iy + dy;
+    if (y < 0 || y >= ny) continue;
+    const int w = half_width_[dy + rows_];
+    const int a0 = std::max(ix - w, 0), b0 = std::min(ix + w + 1, nx);
+    for (int x = a0; x < b0; ++x) {
+      const float h = elevation(x, y);
+      if (std::isnan(h)) continue;
+      const double qx = x - ix, qy = dy, qz = (h - hc) * inv_res;
+      const double a = n.x() * qx + n.y() * qy + n.z() * qz;
+      const double u = 0.5 * (qx * qx + qy * qy + qz * qz - a * a);
+      su += u;
+      suu += u * u;
+      squ += u * Eigen::Vector3d(qx, qy, qz);
+      ++count;
+    }
+  }
+  if (count < 4) return 0.0;  // the four coefficients need four points
+  const double inv = 1.0 / count;
+  const double u_mean = su * inv;
+  const Eigen::Vector3d cov_qu = squ * inv - q_mean * u_mean;
+  const double var_u = suu * inv - u_mean * u_mean;
+  const Eigen::Vector3d t1 =
+      (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
+          .cross(n)
+          .normalized();
+  const Eigen::Vector3d t2 = n.cross(t1);
+  const Eigen::Vector2d cov_tu(t1.dot(cov_qu), t2.dot(cov_qu));
+  const double c11 = t1.dot(C * t1), c12 = t1.dot(C * t2), c22 = t2.dot(C * t2);
+  const double det = c11 * c22 - c12 * c12;
+  if (!(det > 0.0)) return 0.0;
+  const double explained = (c22 * cov_tu.x() * cov_tu.x() - 2.0 * c12 * cov_tu.x() * cov_tu.y() +
+                            c11 * cov_tu.y() * cov_tu.y()) /
+                           det;
+  const double residual_var = var_u - explained;
+  // All points on one circle around the cell (or collinear with it): no paraboloid to fit.
+  if (!(residual_var > 1e-9 * var_u)) return 0.0;
+  return std::abs(n.dot(cov_qu) / residual_var);
+}
+
 void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, double resolution,
                                      double radius, SurfaceMeasures& out) {
   const int nx = static_cast<int>(elevation.rows());
@@ -131,6 +194,7 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
   if (nx == 0 || ny == 0) return;
 
   prepare(radius / resolution, nx, ny);
+  resolution_ = resolution;
   const double inv_res = 1.0 / resolution;
   const double h_ref = prefixSums(elevation, inv_res);
 
@@ -155,13 +219,18 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
       double lambda0 = 0.0;
       Eigen::Vector3d n;
       double mx = 0, my = 0, mz = 0;
+      double C[6] = {0};
       if (ok) {
         const double inv = 1.0 / S[0];
         mx = S[1] * inv;
         my = S[2] * inv;
         mz = S[3] * inv;
-        const double C[6] = {S[4] * inv - mx * mx, S[5] * inv - mx * my, S[6] * inv - mx * mz,
-                             S[7] * inv - my * my, S[8] * inv - my * mz, S[9] * inv - mz * mz};
+        C[0] = S[4] * inv - mx * mx;
+        C[1] = S[5] * inv - mx * my;
+        C[2] = S[6] * inv - mx * mz;
+        C[3] = S[7] * inv - my * my;
+        C[4] = S[8] * inv - my * mz;
+        C[5] = S[9] * inv - mz * mz;
         ok = smallestEigenpair(C, lambda0, n);
       }
       if (!ok) {
@@ -177,15 +246,11 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
       out.slope(ix, iy) = std::atan2(static_cast<float>(std::sqrt(n.x() * n.x() + n.y() * n.y())),
                                      static_cast<float>(n.z()));
       out.roughness(ix, iy) = static_cast<float>(std::sqrt(lambda0) * resolution);
-      // Mean squared distance ρ_t² of the patch from the cell's point p_c within the fitted
-      // plane (tangent frame, so a tilted patch is not foreshortened): E|p − p_c|² minus the
-      // part along n, E[(n·(p − p_c))²] = λ0 + d_c², with E|p − p_c|² = tr C + |p̄ − p_c|².
-      const double zc = (h - h_ref) * inv_res;
-      const double ex = ix - mx, ey = iy - my, ez = zc - mz;  // p_c − p̄
-      const double dc = n.x() * ex + n.y() * ey + n.z() * ez;
-      const double trace = (S[4] + S[7] + S[9]) / S[0] - (mx * mx + my * my + mz * mz);
-      const double rho2 = trace + ex * ex + ey * ey + ez * ez - lambda0 - dc * dc;
-      out.curvature(ix, iy) = static_cast<float>(std::abs(2.0 * dc / rho2) * inv_res);
+      Eigen::Matrix3d cov;
+      cov << C[0], C[1], C[2], C[1], C[3], C[4], C[2], C[4], C[5];
+      const Eigen::Vector3d q_mean(mx - ix, my - iy, mz - (h - h_ref) * inv_res);
+      out.curvature(ix, iy) =
+          static_cast<float>(paraboloidCurvature(elevation, ix, iy, n, cov, q_mean) * inv_res);
     }
   }
 }

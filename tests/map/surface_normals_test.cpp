@@ -2,6 +2,7 @@
 // and spheres (the leading-order error of a PCA over a horizontal disc, derived below) — and
 // against two independent implementations: a brute-force PCA with Eigen's iterative solver, and
 // PCL's pcl::NormalEstimation on the same cells and radius.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -14,6 +15,7 @@
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "map_test_constants.hpp"
 #include "stride/map/surface_normals.hpp"
@@ -120,7 +122,7 @@ TEST(SurfaceNormals, SphereNormalsHaveTheExpectedAccuracyForTheRadius) {
     for (double r : {0.05, 0.1}) {
       est.compute(h, kRes, r, m);
       int checked = 0;
-      double worst_ratio_hi = 0.0, worst_ratio_lo = 1e9;
+      double worst_ratio_hi = 0.0, worst_ratio_lo = 1e9, kappa_lo = 1e9, kappa_hi = 0.0;
       for (int iy = 0; iy < n; ++iy) {
         for (int ix = 0; ix < n; ++ix) {
           const double x = -R + (ix + 0.5) * kRes, y = -R + (iy + 0.5) * kRes;
@@ -136,14 +138,20 @@ TEST(SurfaceNormals, SphereNormalsHaveTheExpectedAccuracyForTheRadius) {
           // Higher orders and the discrete disc add up to ~35 % at r/R = 0.2.
           EXPECT_LT(err, 1.35 * eps + 1e-6) << "R " << R << " r " << r << " θ " << theta;
           EXPECT_GT(err, 0.8 * eps) << "R " << R << " r " << r << " θ " << theta;
-          // The curvature of a sphere is 1/R at any slope (tangent-frame paraboloid).
-          EXPECT_NEAR(m.curvature(ix, iy) * R, 1.0, 0.01);
+          // The curvature of a sphere is 1/R at any slope (tangent-frame paraboloid), plus the
+          // sphere's quartic term: ρ⁴/8R³ fitted by κρ²/2 over a disc (ρ² uniform on [0, r²])
+          // adds r²/4R³.
+          const double q = (r / R) * (r / R);
+          EXPECT_NEAR(m.curvature(ix, iy) * R, 1.0 + q / 4.0, 0.002 + q / 4.0);
+          kappa_lo = std::min(kappa_lo, m.curvature(ix, iy) * R);
+          kappa_hi = std::max(kappa_hi, m.curvature(ix, iy) * R);
           ++checked;
         }
       }
       EXPECT_GT(checked, 500);
-      std::printf("sphere R %.1f r %.2f: error / ε in [%.3f, %.3f] over %d cells\n", R, r,
-                  worst_ratio_lo, worst_ratio_hi, checked);
+      std::printf(
+          "sphere R %.1f r %.2f: error / ε in [%.3f, %.3f], κR in [%.4f, %.4f] over %d cells\n", R,
+          r, worst_ratio_lo, worst_ratio_hi, kappa_lo, kappa_hi, checked);
     }
   }
 }
@@ -179,14 +187,19 @@ Reference bruteForce(const Layer& h, int ix, int iy, double radius) {
   ref.normal = es.eigenvectors().col(0);
   if (ref.normal.z() < 0) ref.normal = -ref.normal;
   ref.roughness = std::sqrt(std::max(es.eigenvalues()(0), 0.0));
+  // The paraboloid a = c + g·t + κ u by Eigen's QR on [1 t1 t2 u] (a second method), the
+  // tangent basis from Eigen's unitOrthogonal.
   const Eigen::Vector3d pc(ix * kRes, iy * kRes, h(ix, iy));
-  double rho2 = 0;
-  for (const auto& p : pts) {
-    const Eigen::Vector3d d = p - pc;
-    rho2 += d.squaredNorm() - std::pow(ref.normal.dot(d), 2);
+  const Eigen::Vector3d t1 = ref.normal.unitOrthogonal(), t2 = ref.normal.cross(t1);
+  Eigen::MatrixXd A(pts.size(), 4);
+  Eigen::VectorXd b(pts.size());
+  for (std::size_t j = 0; j < pts.size(); ++j) {
+    const Eigen::Vector3d d = pts[j] - pc;
+    const double a = ref.normal.dot(d);
+    A.row(j) << 1.0, t1.dot(d), t2.dot(d), 0.5 * (d.squaredNorm() - a * a);
+    b(j) = a;
   }
-  rho2 /= static_cast<double>(pts.size());
-  ref.curvature = std::abs(2.0 * ref.normal.dot(pc - mean)) / rho2;
+  ref.curvature = pts.size() >= 4 ? std::abs(A.colPivHouseholderQr().solve(b)(3)) : 0.0;
   return ref;
 }
 
@@ -219,6 +232,33 @@ TEST(SurfaceNormals, MatchBruteForcePcaOnRoughTerrainWithHoles) {
     }
     EXPECT_GT(valid, 3000);
   }
+}
+
+TEST(SurfaceNormals, CurvatureOfANoisyPlaneIsTheNoiseOfAFitToTheWholeDisc) {
+  // A flat floor with N(0, σ) heights: κ of the least-squares paraboloid is ~N(0, σ/√S) with
+  // S = Σ(u − ū)² over the disc's cells, u = ρ²/2, so the median |κ| is 0.6745 σ/√S. (An
+  // estimate from the cell's own height alone has the median 0.6745 · 2σ/E ρ², 2.7 times more
+  // on this disc.)
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  const double sigma = 0.005, radius = 2.5 * kRes;
+  const Layer h = sample(80, 80, 0.0, 0.0, [&](double, double) { return noise(rng); });
+  SurfaceNormalEstimator est;
+  SurfaceMeasures m;
+  est.compute(h, kRes, radius, m);
+  std::vector<double> u;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx)
+      if (dx * dx + dy * dy <= 6.25) u.push_back(0.5 * (dx * dx + dy * dy) * kRes * kRes);
+  double mean = 0.0, S = 0.0;
+  for (double v : u) mean += v / static_cast<double>(u.size());
+  for (double v : u) S += (v - mean) * (v - mean);
+  std::vector<double> kappa;
+  for (int iy = 3; iy < 77; ++iy)
+    for (int ix = 3; ix < 77; ++ix) kappa.push_back(m.curvature(ix, iy));
+  std::nth_element(kappa.begin(), kappa.begin() + kappa.size() / 2, kappa.end());
+  const double median = kappa[kappa.size() / 2];
+  EXPECT_NEAR(median, 0.6745 * sigma / std::sqrt(S), 0.1 * 0.6745 * sigma / std::sqrt(S));
 }
 
 TEST(SurfaceNormals, TooFewOrCollinearCellsGiveNoNormal) {
