@@ -4,9 +4,11 @@
 //                                                        uncertainty}          (Eq. 2.1)
 //   ŝ(x, y) = 1 if s ≥ s_thresh, else 0  (1 = safe to step on)                 (Eq. 2.2)
 // The thesis gives no numbers for wᵢ, v_crit,ᵢ or s_thresh; the defaults below are stride's,
-// chosen for a quadruped's point foot (ANYmal class) on a 2 cm map with a 5 cm normal radius:
-// with wᵢ = 1 a single measure at its critical value alone makes a cell unusable (s = 0), which
-// is how the thesis describes v_crit ("the maximum value of the measure").
+// chosen for a quadruped's point foot (ANYmal class) on a 2 cm map with a 5 cm normal radius.
+// With wᵢ = 1 − s_thresh = 0.5, v_crit,ᵢ is the value at which measure i alone makes a cell
+// unsafe (ŝ = 0), and smaller values of several measures add up to it. (With wᵢ = 1 a
+// measure alone reached ŝ = 0 at half its v_crit: the slope at 20°, so the plain inclines the
+// robot can climb were unsafe, half their cells flagged by the sensor's noise.)
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,18 +16,18 @@
 namespace stride::map {
 
 struct ScoreConfig {
-  // Slope (rad): beyond ~40° a foot slips at the friction coefficients of typical terrain.
-  double slope_weight = 1.0;
+  // Slope (rad): ~40°, just past where a foot slips at a friction coefficient of 0.7 (35°).
+  double slope_weight = 0.5;
   double slope_critical = 0.7;
   // Curvature (1/m): 20/m is a bump of 5 cm radius, about a foot's own size.
-  double curvature_weight = 1.0;
+  double curvature_weight = 0.5;
   double curvature_critical = 20.0;
-  // Roughness (m): 5 cm RMS off the local plane is a foot's radius of unevenness.
-  double roughness_weight = 1.0;
-  double roughness_critical = 0.05;
-  // Uncertainty (m) = upper − lower bound: 0.2 m is ±5 cm at 2σ bounds.
-  double uncertainty_weight = 1.0;
-  double uncertainty_critical = 0.2;
+  // Roughness (m): 2.5 cm RMS off the local plane, about a foot's radius of unevenness.
+  double roughness_weight = 0.5;
+  double roughness_critical = 0.025;
+  // Uncertainty (m) = upper − lower bound: 0.1 m is ±2.5 cm at 2σ bounds.
+  double uncertainty_weight = 0.5;
+  double uncertainty_critical = 0.1;
   // Uncertainty used for a cell that has a height but no bounds (a cell filled by inpainting),
   // when the map carries bounds at all. Without bound layers the uncertainty term is left out.
   double unknown_uncertainty = 0.05;

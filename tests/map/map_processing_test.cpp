@@ -25,23 +25,32 @@ GridGeometry grid(int nx, int ny, double res = 0.02) {
 }
 
 TEST(FootholdScore, IsTheClosedFormOfEquations21And22) {
-  const ScoreConfig c;  // defaults: unit weights, critical 0.7 rad, 20/m, 0.05 m, 0.2 m
-  // Each measure at a tenth of its critical value: s = 1 − 4 · 0.1.
-  EXPECT_NEAR(footholdScore(c, 0.07, 2.0, 0.005, 0.02), 0.6, 1e-6);
-  EXPECT_EQ(binaryScore(c, footholdScore(c, 0.07, 2.0, 0.005, 0.02)), 1.0f);
+  const ScoreConfig c;  // defaults: weights 0.5, critical 0.7 rad, 20/m, 0.025 m, 0.1 m
+  // Each measure at a tenth of its critical value: s = 1 − 4 · 0.5 · 0.1.
+  EXPECT_NEAR(footholdScore(c, 0.07, 2.0, 0.0025, 0.01), 0.8, 1e-6);
+  EXPECT_EQ(binaryScore(c, footholdScore(c, 0.07, 2.0, 0.0025, 0.01)), 1.0f);
+  // Any one measure at its critical value alone puts the cell exactly at the threshold (the
+  // defaults' convention: w = 1 − s_thresh); a little more makes it unsafe.
+  EXPECT_NEAR(footholdScore(c, 0.7, 0.0, 0.0, 0.0), c.threshold, 1e-6);
+  EXPECT_NEAR(footholdScore(c, 0.0, 20.0, 0.0, 0.0), c.threshold, 1e-6);
+  EXPECT_NEAR(footholdScore(c, 0.0, 0.0, 0.025, 0.0), c.threshold, 1e-6);
+  EXPECT_NEAR(footholdScore(c, 0.0, 0.0, 0.0, 0.1), c.threshold, 1e-6);
+  EXPECT_EQ(binaryScore(c, footholdScore(c, 0.72, 0.0, 0.0, 0.0)), 0.0f);
+  // A 20° incline (0.35 rad) with a little of each other measure stays safe.
+  EXPECT_EQ(binaryScore(c, footholdScore(c, 0.35, 2.0, 0.003, 0.01)), 1.0f);
   // Past the critical sum: clamped to 0.
-  EXPECT_EQ(footholdScore(c, 0.35, 5.0, 0.01, 0.05), 0.0f);
+  EXPECT_EQ(footholdScore(c, 0.7, 20.0, 0.025, 0.1), 0.0f);
   EXPECT_EQ(binaryScore(c, 0.0f), 0.0f);
   // Exactly at the threshold counts as safe (ŝ = 1 if s ≥ s_thresh).
   EXPECT_EQ(binaryScore(c, 0.5f), 1.0f);
   EXPECT_EQ(binaryScore(c, 0.49999f), 0.0f);
   // Weights scale the terms.
   ScoreConfig w = c;
-  w.slope_weight = 0.5;
+  w.slope_weight = 0.25;
   w.uncertainty_weight = 0.0;
-  EXPECT_NEAR(footholdScore(w, 0.28, 0.0, 0.0, 1.0), 1.0 - 0.5 * 0.28 / 0.7, 1e-6);
+  EXPECT_NEAR(footholdScore(w, 0.28, 0.0, 0.0, 1.0), 1.0 - 0.25 * 0.28 / 0.7, 1e-6);
   // A NaN uncertainty (no bounds) counts as unknown_uncertainty; a NaN measure makes s NaN.
-  EXPECT_NEAR(footholdScore(c, 0.0, 0.0, 0.0, std::nan("")), 1.0 - 0.05 / 0.2, 1e-6);
+  EXPECT_NEAR(footholdScore(c, 0.0, 0.0, 0.0, std::nan("")), 1.0 - 0.5 * 0.05 / 0.1, 1e-6);
   EXPECT_TRUE(std::isnan(footholdScore(c, std::nan(""), 0.0, 0.0, 0.0)));
   EXPECT_TRUE(std::isnan(binaryScore(c, kNaN)));
   ScoreConfig bad = c;
@@ -101,11 +110,12 @@ TEST(MapProcessing, UncertaintyIsTheBoundsSpreadAndUnknownBoundsArePenalized) {
       processor.compute(MapInput{g, h.data(), up.data(), lo.data()}, Position(0, 0));
   const ScoreConfig& c = processor.config().score;
   EXPECT_NEAR(out.uncertainty(5, 5), 0.04, 1e-6);
-  EXPECT_NEAR(out.score(5, 5), 1.0 - 0.04 / c.uncertainty_critical, 1e-6);
+  EXPECT_NEAR(out.score(5, 5), 1.0 - c.uncertainty_weight * 0.04 / c.uncertainty_critical, 1e-6);
   EXPECT_EQ(out.inpainted_cells, 1);
   EXPECT_NEAR(out.elevation_inpainted(20, 15), 0.2, 1e-6);
   EXPECT_TRUE(std::isnan(out.uncertainty(20, 15)));
-  EXPECT_NEAR(out.score(20, 15), 1.0 - c.unknown_uncertainty / c.uncertainty_critical, 1e-6);
+  EXPECT_NEAR(out.score(20, 15),
+              1.0 - c.uncertainty_weight * c.unknown_uncertainty / c.uncertainty_critical, 1e-6);
 }
 
 TEST(MapProcessing, SubmapHoldsTheMapsCellsAroundTheRobot) {

@@ -126,8 +126,8 @@ TEST(MapScore, ReplacesTheMapWithEveryLayerAndScoresTheStep) {
   EXPECT_NEAR(filled[20 + 100 * 30], 0.0, 1e-3);
   EXPECT_NEAR(filled[21 + 100 * 30], 0.0, 1e-3);
   // Flat cells farther from the step (and the border) than the 5 cm disc reaches: slope 0,
-  // n_z = 1, and the score of Eq. 2.1 with only the uncertainty term, 1 − (2 · 2 mm) / 0.2 m.
-  const double flat_score = 1.0 - 2.0 * kHalfBand / 0.2;
+  // n_z = 1, and the score of Eq. 2.1 with only the uncertainty term, 1 − 0.5 (2 · 2 mm) / 0.1 m.
+  const double flat_score = 1.0 - 0.5 * 2.0 * kHalfBand / 0.1;
   int flat = 0, edge = 0;
   for (int iy = 3; iy < g.ny - 3; ++iy) {
     for (int ix = 3; ix < g.nx - 3; ++ix) {
