@@ -224,20 +224,29 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
       if (edge.found) {
         leg.edge << edge.edge, heightAt(edge.edge, map, i);
         const Eigen::Vector2d& r_hat = edge.direction;
-        // Which side of the unsafe run the reach polygon can keep the foot on, by the safety
-        // margin: its farthest vertex along the side's normal.
-        auto reachable = [&](const Eigen::Vector2d& n, const Position& p_edge) {
+        // How far past a side's boundary the reach polygon can put the foot: its farthest
+        // vertex along the side's normal.
+        auto reach = [&](const Eigen::Vector2d& n, const Position& p_edge) {
           double best = -std::numeric_limits<double>::infinity();
           for (const Position& vertex : params_.leg_reach_polygons[i]) {
             best = std::max(best, n.dot(origin_xy + R2 * (r_def + vertex) - p_edge));
           }
           // The QP's polygon is the intersection with the translate by the stance shift: its
           // reach along n is at most the smaller of the two.
-          best = std::min(best, best + n.dot(R2 * stance_shift));
-          return best >= params_.safety_margin;
+          return std::min(best, best + n.dot(R2 * stance_shift));
         };
-        const bool near_ok = reachable(edge.edge_normal, edge.edge);
-        const bool far_ok = edge.exit_found && reachable(edge.exit_normal, edge.exit);
+        const double near_reach = reach(edge.edge_normal, edge.edge);
+        const double far_reach = edge.exit_found ? reach(edge.exit_normal, edge.exit)
+                                                 : -std::numeric_limits<double>::infinity();
+        // A side is chosen when the foot can land on it by the safety margin; a foot in the air
+        // keeps the side it chose while it can still land on it at all (margin 0): on the 15 cm
+        // gap a map 0.1 s before touch-down put the far edge 2 cm farther, the far side fell
+        // short of the margin, and the foot turned back from 1.78 m to the near side at 1.53 m
+        // it could no longer reach, into the gap.
+        const bool near_ok = near_reach >= params_.safety_margin;
+        const bool far_ok = far_reach >= params_.safety_margin;
+        const bool near_landable = near_reach >= 0.0;
+        const bool far_landable = far_reach >= 0.0;
         const bool past_edge = edge.target_distance > edge.edge_distance;
         // Eq. 3.6 when the foot is within d_crit and r_Des lies past the edge, as long as the
         // far side is in reach (else the foot waits before the edge for another step); also
@@ -260,9 +269,9 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
           if (!same_edge) {
             swing_side_(i) = far_side ? 1 : 0;
             swing_edge_.col(i) = edge.edge;
-          } else if (swing_side_(i) == 1 && !far_side && far_ok) {
+          } else if (swing_side_(i) == 1 && !far_side && far_landable) {
             step_over = far_side = true;
-          } else if (swing_side_(i) == 0 && far_side && near_ok) {
+          } else if (swing_side_(i) == 0 && far_side && near_landable) {
             step_over = far_side = false;
           }
         }
@@ -280,11 +289,12 @@ const FootholdResult& FootholdGenerator::compute(const FootholdInput& input,
         // Safety half-plane n . (xy_w - p_edge) >= margin, as a row over xi (P):
         // (-R2^T n) . xi <= n . (O_xy - p_edge) - margin. Left out when that side is out of
         // reach (the QP would be infeasible); the leg then reports safety_constrained = false.
-        if (far_side ? far_ok : near_ok) {
+        // A side kept in the air without the full margin gets the margin it can have.
+        if (far_side ? far_landable : near_landable) {
           const Eigen::Vector2d& n = far_side ? edge.exit_normal : edge.edge_normal;
           const Position& p_edge = far_side ? edge.exit : edge.edge;
-          qp_.addHalfPlane(i, -R2.transpose() * n,
-                           n.dot(origin_xy - p_edge) - params_.safety_margin);
+          const double margin = std::min(params_.safety_margin, far_side ? far_reach : near_reach);
+          qp_.addHalfPlane(i, -R2.transpose() * n, n.dot(origin_xy - p_edge) - margin);
           leg.safety_constrained = true;
         }
         r_corr = plane_.toPlane(plane_.projectVertically(corr_w));
