@@ -187,11 +187,15 @@ void buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& 
     Vector2 xy = Vector2::Zero();
     int count = 0;
     const Matrix3 Rz = yawRotation(psi);
+    const Vector3 ypr = torso.orientation(plane, psi);
+    double drop = 0.0;
     for (int leg = 0; leg < legs; ++leg) {
       if (auto l = legAt(input, leg, t)) {
         const Vector3 p = (1.0 - l->alpha) * l->p_stance + l->alpha * l->p_touchdown;
         xy += (p - Rz * l->r_b_com_hip).head<2>();
         ++count;
+        if (torso.config().limit_leg_extension)
+          drop = std::max(drop, extensionExcess(plane, ypr(0), ypr(1), l->r_b_com_hip));
       }
     }
     if (count >= 3) {
@@ -209,7 +213,7 @@ void buildPathRegularizer(const MotionInput& input, const std::vector<Segment>& 
       }
       xy = zeta_0.head<2>() + d.head<2>();
     }
-    pos[i] << xy, torso.height(plane, xy.x(), xy.y()), torso.orientation(plane, psi);
+    pos[i] << xy, torso.height(plane, xy.x(), xy.y()) - drop, ypr;
   }
 
   // Central differences for the velocities.

@@ -5,6 +5,8 @@
 
 #include <Eigen/SVD>
 
+#include "stride/common/euler_zyx.hpp"
+
 namespace stride::motion {
 
 namespace {
@@ -82,6 +84,12 @@ TerrainPlane adaptedPlane(const std::vector<AdaptedPlaneLeg>& legs) {
 double planePitchAlongHeading(const TerrainPlane& plane, double heading) {
   const double slope = plane.a * std::cos(heading) + plane.b * std::sin(heading);
   return -std::atan(slope);
+}
+
+double extensionExcess(const TerrainPlane& plane, double yaw, double pitch,
+                       const Vector3& r_b_com_hip) {
+  const Vector3 r = rotationZyx(Vector3(yaw, pitch, 0.0)) * r_b_com_hip;
+  return r.z() - r_b_com_hip.z() - (plane.a * r.x() + plane.b * r.y());
 }
 
 TorsoControl::TorsoControl(const TorsoControlConfig& config) : config_(config) {}

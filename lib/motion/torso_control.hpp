@@ -51,8 +51,23 @@ struct TorsoControlConfig {
   // climbs, and the 14 cm step's vel_rms drops from 0.102-0.131 to 0.099-0.118 m/s). Values up to 1
   // are accepted.
   double pitch_scale = 0.5;
-  double nominal_height = 0.45;       // m, CoM height above the plane
+  double nominal_height = 0.45;  // m, CoM height above the plane
+  // With lambda < 1 the hips at the plane's low end stand farther above it than on flat ground
+  // (on a 30° flight of stairs at lambda = 1/2, a hind hip 0.3 m behind the CoM by 9 cm). When
+  // set, the torso is lowered until no hip stands higher above the plane than it does on flat
+  // ground at the nominal height (extensionExcess below); the other legs bend more. Without it
+  // the hind legs stood at their reach limit on 11 cm stairs and 15° inclines and the robot
+  // stalled or fell (terrain suite, seeds 1-2: 0/4 and 0/2 clean; with it 4/4 and 2/2); at
+  // lambda = 1 instead, the 11 cm stairs up fell 2/2 and a 20 cm step-up-down 1/2.
+  bool limit_leg_extension = true;
 };
+
+// How much higher above the plane a hip at r_b_com_hip (base frame, from the CoM) stands with
+// the torso at (yaw, pitch, 0) than with a level torso, both at one CoM height over the plane:
+// (R r).z − r.z − (a (R r).x + b (R r).y), R = Rz(yaw) Ry(pitch). Zero for every hip when the
+// torso takes the plane's full pitch along a heading up the fall line.
+double extensionExcess(const TerrainPlane& plane, double yaw, double pitch,
+                       const Vector3& r_b_com_hip);
 
 // The filtered torso plane and the orientation it commands. update() once per planning tick.
 class TorsoControl {

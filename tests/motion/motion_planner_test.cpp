@@ -378,8 +378,21 @@ TEST(MotionPlanner, TorsoModeReturnsTheRegularizer) {
   EXPECT_NEAR(st.position(kPitch), -0.5 * std::atan(0.1), 0.05 * 0.5 * std::atan(0.1));
   EXPECT_NEAR(st.position(kYaw), 0.0, 1e-12);
   EXPECT_NEAR(st.position(kRoll), 0.0, 1e-12);
-  // Height: nominal above the plane under the CoM.
-  EXPECT_NEAR(st.position(kZ), 0.1 * st.position(kX) + config.torso.nominal_height, 5e-3);
+  // Height: nominal above the plane under the CoM, lowered until no hip stands higher above the
+  // ramp than on flat ground (torso.limit_leg_extension): with half the ramp's pitch the hind
+  // hips do, by extensionExcess (checked against direct geometry in torso_control_test).
+  double drop = 0.0;
+  for (const StanceFoot& f : s.input.phases.front().stance) {
+    drop = std::max(drop, extensionExcess(TerrainPlane{0.1, 0.0, 0.0}, 0.0, st.position(kPitch),
+                                          f.r_b_com_hip));
+  }
+  EXPECT_GT(drop, 0.005);
+  EXPECT_NEAR(st.position(kZ), 0.1 * st.position(kX) + config.torso.nominal_height - drop, 5e-3);
+  // Without the limit: nominal above the plane.
+  config.torso.limit_leg_extension = false;
+  MotionPlanner unlimited(s.robot.model, config);
+  const MotionState su = unlimited.plan(s.input).trajectory.evaluate(s.input.time + 0.3);
+  EXPECT_NEAR(su.position(kZ), 0.1 * su.position(kX) + config.torso.nominal_height, 5e-3);
 }
 
 TEST(MotionPlanner, CoefficientSpaceSlsqpAgreesWithTheSqp) {

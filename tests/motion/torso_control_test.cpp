@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "stride/motion/torso_control.hpp"
 
 namespace stride::motion {
@@ -63,6 +65,36 @@ TEST(TorsoControl, PitchesNoseUpOnAClimbAndScalesByLambda) {
   EXPECT_DOUBLE_EQ(o(2), 0.0);
   // Facing backwards the same ramp descends.
   EXPECT_NEAR(torso.orientation(ramp, M_PI)(1), 0.5 * std::atan(0.2), 1e-12);
+}
+
+TEST(TorsoControl, ExtensionExcessIsTheHipsExtraHeightAboveTheInclineAgainstLevelGround) {
+  // A 20° incline up +x. The hip's height above the plane, by direct geometry, minus its
+  // height with a level torso on flat ground (CoM at the same height over the plane).
+  const double s = std::tan(20.0 * M_PI / 180.0);
+  const TerrainPlane plane{s, 0.0, 0.0};
+  const auto direct = [&](double yaw, double pitch, const Vector3& r) {
+    const Vector3 hip =
+        Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * (Eigen::AngleAxisd(pitch, Vector3::UnitY()) * r);
+    const double com_z = 0.5;  // over the plane at the origin
+    return (com_z + hip.z() - plane.height(hip.x(), hip.y())) - (com_z + r.z());
+  };
+  const Vector3 hind(-0.3, 0.2, -0.05), front(0.3, -0.2, -0.05);
+  for (double lambda : {0.0, 0.5, 1.0}) {
+    for (double yaw : {0.0, 0.4}) {
+      const double pitch = lambda * planePitchAlongHeading(plane, yaw);
+      for (const Vector3& r : {hind, front}) {
+        EXPECT_NEAR(extensionExcess(plane, yaw, pitch, r), direct(yaw, pitch, r), 1e-12);
+      }
+    }
+  }
+  // Level torso: the hind hip stands s·0.3 higher above the incline; the front one as much lower.
+  EXPECT_NEAR(extensionExcess(plane, 0.0, 0.0, hind), s * 0.3, 1e-12);
+  EXPECT_NEAR(extensionExcess(plane, 0.0, 0.0, front), -s * 0.3, 1e-12);
+  // The plane's full pitch along the fall line: every hip as on flat ground, to first order in
+  // the hip's height offset (exactly for r.z = 0).
+  const double full = planePitchAlongHeading(plane, 0.0);
+  EXPECT_NEAR(extensionExcess(plane, 0.0, full, Vector3(-0.3, 0.2, 0.0)), 0.0, 1e-12);
+  EXPECT_NEAR(extensionExcess(plane, 0.0, full, Vector3(0.3, 0.2, 0.0)), 0.0, 1e-12);
 }
 
 TEST(TorsoControl, FilterFollowsAFirstOrderStepResponse) {

@@ -85,6 +85,7 @@ void readConfig(const std::string& path, PlanSettings& settings) {
   YamlSection torso = root.section("torso");
   nonNegative(torso, "filter_time_constant", c.torso.filter_time_constant);
   unit(torso, "pitch_scale", c.torso.pitch_scale);
+  torso.read("limit_leg_extension", c.torso.limit_leg_extension);
   double height = std::numeric_limits<double>::quiet_NaN();  // stays NaN when absent
   torso.read("nominal_height", height);
   if (!std::isnan(height)) {

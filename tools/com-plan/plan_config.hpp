@@ -9,7 +9,7 @@
 //                 zmp_margin, zmp_sample_margin, zmp_soft_weight, kinematic_soft_samples,
 //                 kinematic_soft_weight, kinematic_margin, kinematic_gradient_weight: DOFS,
 //                 min_normal_force}
-//   torso:       {filter_time_constant, pitch_scale, nominal_height}
+//   torso:       {filter_time_constant, pitch_scale, limit_leg_extension, nominal_height}
 //   solver:      {warm_start, max_iterations, time_limit, tolerance, feasibility_tolerance,
 //                 slsqp_coefficient_space, slsqp_max_evaluations, slsqp_tolerance}
 //
