@@ -120,7 +120,7 @@ double SurfaceNormalEstimator::prefixSums(const Eigen::Ref<const Layer>& elevati
 }
 
 double SurfaceNormalEstimator::paraboloidCurvature(const Eigen::Ref<const Layer>& elevation, int ix,
-                                                   int iy, const Eigen::Vector3d& n,
+                                                   int iy, double inv_res, const Eigen::Vector3d& n,
                                                    const Eigen::Matrix3d& C,
                                                    const Eigen::Vector3d& q_mean) const {
   // Least squares of a_j = c + g1 t1_j + g2 t2_j + κ u_j over the disc's points p_j, with
@@ -136,7 +136,6 @@ double SurfaceNormalEstimator::paraboloidCurvature(const Eigen::Ref<const Layer>
   const int nx = static_cast<int>(elevation.rows());
   const int ny = static_cast<int>(elevation.cols());
   const float hc = elevation(ix, iy);
-  const double inv_res = 1.0 / resolution_;
   double su = 0.0, suu = 0.0;
   Eigen::Vector3d squ = Eigen::Vector3d::Zero();
   int count = 0;
@@ -162,11 +161,8 @@ double SurfaceNormalEstimator::paraboloidCurvature(const Eigen::Ref<const Layer>
   const double u_mean = su * inv;
   const Eigen::Vector3d cov_qu = squ * inv - q_mean * u_mean;
   const double var_u = suu * inv - u_mean * u_mean;
-  const Eigen::Vector3d t1 =
-      (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY())
-          .cross(n)
-          .normalized();
-  const Eigen::Vector3d t2 = n.cross(t1);
+  // Any orthonormal basis of the tangent plane: κ does not depend on which.
+  const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
   const Eigen::Vector2d cov_tu(t1.dot(cov_qu), t2.dot(cov_qu));
   const double c11 = t1.dot(C * t1), c12 = t1.dot(C * t2), c22 = t2.dot(C * t2);
   const double det = c11 * c22 - c12 * c12;
@@ -194,7 +190,6 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
   if (nx == 0 || ny == 0) return;
 
   prepare(radius / resolution, nx, ny);
-  resolution_ = resolution;
   const double inv_res = 1.0 / resolution;
   const double h_ref = prefixSums(elevation, inv_res);
 
@@ -249,8 +244,8 @@ void SurfaceNormalEstimator::compute(const Eigen::Ref<const Layer>& elevation, d
       Eigen::Matrix3d cov;
       cov << C[0], C[1], C[2], C[1], C[3], C[4], C[2], C[4], C[5];
       const Eigen::Vector3d q_mean(mx - ix, my - iy, mz - (h - h_ref) * inv_res);
-      out.curvature(ix, iy) =
-          static_cast<float>(paraboloidCurvature(elevation, ix, iy, n, cov, q_mean) * inv_res);
+      out.curvature(ix, iy) = static_cast<float>(
+          paraboloidCurvature(elevation, ix, iy, inv_res, n, cov, q_mean) * inv_res);
     }
   }
 }

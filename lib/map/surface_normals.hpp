@@ -9,12 +9,12 @@
 //               better conditioned near 0), rad;
 //   roughness = √λ0, the RMS distance of the patch from its fitted plane along the normal, m
 //               (2.1.2 "deviation along the direction of the surface normal");
-//   curvature = |κ|, 1/m, of the least-squares paraboloid a = c + κ ρ_t²/2 through the patch,
-//               a the height of a point above the tangent plane at the cell's own point p_c
-//               (normal n) and ρ_t its distance from p_c within that plane: κ = cov(a, ρ_t²/2)
-//               / var(ρ_t²/2) (a sphere of radius R gives ≈ 1/R at any slope, a plane 0) (2.1.2
-//               "deviation of a local patch from a plane"). Every point of the disc counts, so
-//               height noise σ enters as σ/√(N var(ρ_t²/2)); the cell's own distance from the
+//   curvature = |κ|, 1/m, of the least-squares paraboloid a = c + g·t + κ ρ_t²/2 through the
+//               patch, a the height of a point above the tangent plane at the cell's own point
+//               p_c (normal n), t its position within that plane and ρ_t = |t| (a sphere of
+//               radius R gives ≈ 1/R at any slope, a plane 0) (2.1.2 "deviation of a local patch
+//               from a plane"). Every point of the disc counts, so height noise σ enters as
+//               about σ/√(N var(ρ_t²/2)); the cell's own distance from the
 //               patch plane alone (2 n·(p_c − p̄)/E ρ_t², the estimate this replaced) carries
 //               2σ/E ρ_t²: 8 1/m for σ = 5 mm on a 5 cm disc.
 // Speed: the sums Σ1, Σx, Σy, Σz, Σxx, … over a disc come from per-row prefix sums (a disc is
@@ -54,16 +54,15 @@ class SurfaceNormalEstimator {
   void prepare(double rc, int nx, int ny);
   double prefixSums(const Eigen::Ref<const Layer>& elevation, double inv_res);
   // The curvature of cell (ix, iy), in 1/cell, from its normal n, the covariance C of its
-  // disc's points and their mean relative to the cell's own point (cells).
+  // disc's points and their mean relative to the cell's own point (cells; inv_res = 1/res).
   double paraboloidCurvature(const Eigen::Ref<const Layer>& elevation, int ix, int iy,
-                             const Eigen::Vector3d& n, const Eigen::Matrix3d& C,
+                             double inv_res, const Eigen::Vector3d& n, const Eigen::Matrix3d& C,
                              const Eigen::Vector3d& q_mean) const;
 
   std::vector<double> prefix_;   // per row: (nx + 1) × kSums running sums
   std::vector<int> half_width_;  // disc run half-width of row offset dy = −R … R
   int nx_ = 0, ny_ = 0, rows_ = -1;
   double radius_cells_ = -1.0;
-  double resolution_ = 0.0;
 };
 
 }  // namespace stride::map
