@@ -9,6 +9,7 @@
 // No I/O: the caller reads the text (tools/common/config_file.hpp for a tool's --config).
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -20,6 +21,17 @@
 #include "stride/common/types.hpp"
 
 namespace stride {
+
+// A mapping key's name, or nullopt for a complex key (`? [a, b]: 1`), which has none:
+// as<std::string>() on it throws yaml-cpp's bad conversion, which a tool would take for an
+// internal error (exit 70) instead of bad input. Every reader that iterates keys goes through
+// this and reports kComplexKeyMessage in its own error type.
+inline constexpr const char* kComplexKeyMessage =
+    "a key must be a plain name, not a sequence or a mapping";
+inline std::optional<std::string> plainKeyName(const YAML::Node& key) {
+  if (!key.IsScalar()) return std::nullopt;
+  return key.Scalar();
+}
 
 class YamlSection {
  public:
@@ -78,16 +90,16 @@ class YamlSection {
   }
 
   // The names of this mapping's keys, in file order, for sections whose keys are data (a
-  // robot's leg names). A complex key (`? [a, b]: 1`) has no name: ConfigError, where
-  // as<std::string>() would throw yaml-cpp's bad conversion, an internal error to a tool.
+  // robot's leg names); a complex key is a ConfigError (plainKeyName).
   std::vector<std::string> keys() const {
     std::vector<std::string> names;
     if (!node_ || node_.IsNull()) return names;
     for (const auto& kv : node_) {
-      if (!kv.first.IsScalar())
-        throw ConfigError(label_ + ": " + (prefix_.empty() ? "top level" : prefix_) +
-                          ": a key must be a plain name, not a sequence or a mapping");
-      names.push_back(kv.first.Scalar());
+      std::optional<std::string> name = plainKeyName(kv.first);
+      if (!name)
+        throw ConfigError(label_ + ": " + (prefix_.empty() ? "top level" : prefix_) + ": " +
+                          kComplexKeyMessage);
+      names.push_back(std::move(*name));
     }
     return names;
   }

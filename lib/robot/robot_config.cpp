@@ -3,8 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
+#include "stride/common/yaml_section.hpp"
 #include "stride/robot/robot_error.hpp"
 
 namespace stride::robot {
@@ -14,11 +16,9 @@ namespace {
   throw RobotModelError(RobotModelError::Kind::kInvalidConfig, "robot config: " + message);
 }
 
-// A complex key (`? [a, b]: 1`) has no name: as<std::string>() on it throws yaml-cpp's bad
-// conversion, which a tool would take for an internal error instead of a bad config.
 std::string keyName(const YAML::Node& key) {
-  if (!key.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
-  return key.Scalar();
+  if (std::optional<std::string> name = plainKeyName(key)) return *name;
+  fail(kComplexKeyMessage);
 }
 
 double positive(const YAML::Node& node, const std::string& key) {
@@ -37,9 +37,8 @@ std::string footOf(const YAML::Node& entry, const std::string& leg) {
   if (entry.IsScalar()) return entry.Scalar();
   if (entry.IsMap()) {
     for (const auto& kv : entry) {
-      if (keyName(kv.first) != "foot") {
-        fail("unknown key 'legs." + leg + "." + keyName(kv.first) + "' (expected foot)");
-      }
+      const std::string key = keyName(kv.first);
+      if (key != "foot") fail("unknown key 'legs." + leg + "." + key + "' (expected foot)");
     }
     if (entry["foot"] && entry["foot"].IsScalar()) return entry["foot"].Scalar();
   }

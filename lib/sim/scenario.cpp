@@ -8,8 +8,10 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 
+#include "stride/common/yaml_section.hpp"
 #include "stride/sim/heightmap_image.hpp"
 
 namespace stride::sim {
@@ -25,12 +27,10 @@ class Node {
   bool isNull() const { return !node_ || node_.IsNull(); }
   const YAML::Node& raw() const { return node_; }
 
-  // The name of one of this mapping's keys. A complex key (`? [a, b]: 1`) has no name, and
-  // as<std::string>() on it throws yaml-cpp's bad conversion, which simulate would take for an
-  // internal error (exit 70) instead of bad data (65).
+  // The name of one of this mapping's keys; a complex key is a ScenarioError (plainKeyName).
   std::string keyName(const YAML::Node& key) const {
-    if (!key.IsScalar()) fail("a key must be a plain name, not a sequence or a mapping");
-    return key.Scalar();
+    if (std::optional<std::string> name = plainKeyName(key)) return *name;
+    fail(kComplexKeyMessage);
   }
 
   void requireMap() const {
