@@ -32,6 +32,8 @@ SqpSolver& SqpSolver::operator=(SqpSolver&&) noexcept = default;
 
 namespace {
 
+constexpr double kProximalScale = 1e-10;
+
 // l1 norm of the hard rows' violation.
 double hardViolation(const MotionProblem& p, const VectorX& c, bool max_norm) {
   double v = 0.0;
@@ -129,7 +131,18 @@ SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfi
       w.Hk.noalias() += 2.0 * wt * w.J.row(i).transpose() * w.J.row(i);
       w.gk += 2.0 * wt * r0 * w.J.row(i).transpose();
     }
-    if (w.factor->compute(w.Hk, rho) != qp::QpStatus::kOptimal) {
+    // When H_k is singular to working precision, a proximal (Levenberg-Marquardt) term
+    // (rho_k/2) ||x_new - x||^2 relative to its largest diagonal: the Gauss-Newton terms of the
+    // ZMP rows on a 20 ms segment reach 1e9 while the cost's flattest direction is 1e-5, beyond a
+    // double's precision for a Cholesky factor. Being proximal it vanishes at a KKT point: it
+    // damps the steps, not the solution. Only then: it slows convergence along flat directions.
+    bool factored = w.factor->compute(w.Hk, rho) == qp::QpStatus::kOptimal;
+    if (!factored) {
+      const double rho_k = std::max(rho, kProximalScale * w.Hk.diagonal().maxCoeff());
+      w.gk -= rho_k * x;
+      factored = w.factor->compute(w.Hk, rho_k) == qp::QpStatus::kOptimal;
+    }
+    if (!factored) {
       info.status = SolveStatus::kFailed;
       break;
     }
@@ -198,7 +211,13 @@ SolveInfo SqpSolver::solve(MotionProblem& problem, VectorX& x, const MotionConfi
     problem.evaluateInequalities(x, w.c, &w.J);
     const double step = alpha * w.d.cwiseAbs().maxCoeff();
     const double violation = hardViolation(problem, w.c, true);
-    if (step <= config.tolerance * (1.0 + x.cwiseAbs().maxCoeff()) &&
+    // KKT test: at the QP's solution grad L(x) = -H_k d, so the merit's directional derivative
+    // -slope >= d^T H_k d measures stationarity in the model's own norm, where a step's size in
+    // spline coefficients does not (Gauss-Newton on ZMP rows that cannot all be met converges
+    // linearly: the lateral walk's steps shrank by 0.86 per iteration for 30 iterations while
+    // the merit moved by 1e-6 relative).
+    const bool stationary = -slope <= config.tolerance * (1.0 + std::abs(phi));
+    if ((stationary || step <= config.tolerance * (1.0 + x.cwiseAbs().maxCoeff())) &&
         violation <= config.feasibility_tolerance) {
       info.status = SolveStatus::kOptimal;
       break;
