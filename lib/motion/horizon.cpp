@@ -34,20 +34,26 @@ void segmentHorizon(const std::vector<SupportPhase>& phases, double max_segment_
   }
 }
 
-std::vector<Sample> sampleHorizon(const std::vector<Segment>& segments, double sample_interval) {
+std::vector<Sample> sampleHorizon(const std::vector<Segment>& segments, double sample_interval,
+                                  double zmp_sample_interval) {
   std::vector<Sample> samples;
-  sampleHorizon(segments, sample_interval, samples);
+  sampleHorizon(segments, sample_interval, zmp_sample_interval, samples);
   return samples;
 }
 
 void sampleHorizon(const std::vector<Segment>& segments, double sample_interval,
-                   std::vector<Sample>& samples) {
+                   double zmp_sample_interval, std::vector<Sample>& samples) {
   samples.clear();
   const int n = static_cast<int>(segments.size());
   for (int k = 0; k < n; ++k) {
     const Segment& seg = segments[k];
-    const int N =
-        std::max(3, static_cast<int>(std::ceil(seg.duration / sample_interval - 1e-9)) + 1);
+    const int intervals =
+        std::max(2, static_cast<int>(std::ceil(seg.duration / sample_interval - 1e-9)));
+    const int by_spacing =
+        static_cast<int>(std::ceil(seg.duration / (intervals * zmp_sample_interval) - 1e-9));
+    const int by_count = (kMinZmpSamplesPerSegment - 1 + intervals - 1) / intervals;
+    const int refine = std::max({1, by_spacing, by_count});
+    const int N = intervals * refine + 1;
     const bool flight_before = k > 0 && segments[k - 1].flight;
     const bool flight_after = k + 1 < n && segments[k + 1].flight;
     for (int j = 0; j < N; ++j) {
@@ -56,8 +62,11 @@ void sampleHorizon(const std::vector<Segment>& segments, double sample_interval,
       s.t_local = seg.duration * j / (N - 1);
       s.t = seg.start + s.t_local;
       s.first_of_segment = j == 0;
-      s.cost = j < N - 1 || k == n - 1;
+      const bool coarse = j % refine == 0;
+      s.cost = coarse && (j < N - 1 || k == n - 1);
       s.constraint = !seg.flight && !(j == 0 && flight_before) && !(j == N - 1 && flight_after);
+      s.kinematic = coarse && s.constraint;
+      s.share = 1.0 / refine;
       samples.push_back(s);
     }
   }

@@ -52,7 +52,7 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
   const int n_dofs = config.dofs == DofSelection::kFull ? kMotionDofs : 3;
   for (int d = 0; d < n_dofs; ++d) dofs_.push_back(d);
 
-  sampleHorizon(segments_, config.sample_interval, samples_);
+  sampleHorizon(segments_, config.sample_interval, config.zmp_sample_interval, samples_);
   const int ns = static_cast<int>(samples_.size());
   basis_.resize(ns);
   reference_.resize(ns);
@@ -360,7 +360,10 @@ void MotionProblem::buildRows() {
       // A line's end caps stay hard: the ZMP can always stay between the two feet, and a
       // one-sided penalty would have a kink the SQP's Gauss-Newton model does not see.
       r.two_sided = phase.soft && (h == 0 || (point && h == 2));
-      r.penalty = r.two_sided ? config_.zmp_soft_weight : 0.0;
+      // The weight is per cost-grid sample, spread over the finer ZMP grid: the penalty
+      // approximates the same time integral whatever the grid (and the Hessian's conditioning
+      // does not grow with it).
+      r.penalty = r.two_sided ? config_.zmp_soft_weight * s.share : 0.0;
       rows_.push_back(r);
       ++n_zmp_;
     }
@@ -377,7 +380,7 @@ void MotionProblem::buildRows() {
       ++n_linear_;
     }
     const std::vector<StanceFoot>& stance = input_.phases[p].stance;
-    if (config_.kinematics != KinematicConstraints::kNone && !stance.empty()) {
+    if (s.kinematic && config_.kinematics != KinematicConstraints::kNone && !stance.empty()) {
       const bool soft = kinematic_sample < config_.kinematic_soft_samples;
       ++kinematic_sample;
       for (int f = 0; f < static_cast<int>(stance.size()); ++f) {

@@ -105,7 +105,10 @@ struct MotionConfig {
   // Transcription.
   double max_segment_duration = 0.2;  // s; a phase longer than this gets several splines
   double min_phase_duration = 0.04;   // s; a last phase shorter than this is left out
-  double sample_interval = 0.07;      // s, spacing of the cost and constraint samples
+  double sample_interval = 0.07;      // s, spacing of the cost and kinematic samples
+  // s, the most between ZMP and normal-force samples (a refinement of the cost grid, at least
+  // kMinZmpSamplesPerSegment per segment): 50 Hz, the rate the report checks plans at.
+  double zmp_sample_interval = 0.02;
 
   // Costs (f = sum of weighted squares, thesis 4.2.3).
   Vector6 acceleration_weight = Vector6::Constant(1e-3);                         // Eq. 4.9

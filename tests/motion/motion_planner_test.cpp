@@ -174,6 +174,46 @@ TEST(MotionPlanner, SoftenedFirstSamplesLetThePlanStartAtAnOverextendedState) {
   EXPECT_LT(late.position(kZ), s.input.zeta(kZ) - 0.03);
 }
 
+TEST(MotionPlanner, TrotZmpStaysOnTheDiagonalBetweenSamples) {
+  // A trot pushed sideways and planned 60 ms and 40 ms before a diagonal switch, so the plan
+  // starts with a short segment: the ZMP (Eq. 4.19-4.20 with L_dot), evaluated every 1 ms over
+  // the whole plan, stays within 1 cm of each two-foot phase's support line (the report's band).
+  // With ZMP rows on the cost grid alone (3 per short segment, 0.07 s apart) it was 0.69 m off
+  // the line here, and 10-40 cm in the closed loop.
+  for (double before_switch : {0.06, 0.04}) {
+    const test::GaitSpec gait = test::trot();
+    test::Scenario s = test::makeScenario(gait, test::flat(), 0.4 - before_switch);
+    s.input.zeta_dot(kY) += 0.3;  // pushed sideways: the line support must catch it
+    s.input.zeta_dot(kX) += 0.2;
+    const MotionConfig config = test::configFor(gait);
+    MotionPlanner planner(s.robot.model, config);
+    const MotionResult& r = planner.plan(s.input);
+    ASSERT_EQ(r.solve.status, SolveStatus::kOptimal)
+        << int(r.solve.status) << " it " << r.solve.iterations << " viol " << r.solve.max_violation;
+    double worst = 0.0;
+    int checked = 0;
+    for (const PlannedSupport& sup : r.support) {
+      if (sup.vertices.size() != 2) continue;
+      const Vector3 e = (sup.vertices[1] - sup.vertices[0]).normalized();
+      const Vector3 side(-e.y(), e.x(), 0.0);
+      const double end = std::min(sup.end, r.trajectory.endTime());
+      for (double t = std::max(sup.start, r.trajectory.startTime()); t <= end + 1e-12; t += 0.001) {
+        const MotionState st = r.trajectory.evaluate(std::min(t, r.trajectory.endTime()));
+        const AngularMomentumRate L =
+            angularMomentumRate(s.robot.model.inertia, st.position.tail<3>(), st.velocity.tail<3>(),
+                                st.acceleration.tail<3>());
+        const Vector3 zmp = zmpPosition(SupportPlane{}, st, L.value, s.robot.model.mass);
+        worst = std::max(worst, std::abs(side.dot(zmp - sup.vertices[0])));
+        ++checked;
+      }
+    }
+    std::printf("trot %.0f ms before a switch: ZMP at most %.4f m off the line, %d instants\n",
+                1e3 * before_switch, worst, checked);
+    EXPECT_GT(checked, 500);
+    EXPECT_LT(worst, 0.01) << before_switch;
+  }
+}
+
 TEST(MotionPlanner, StanceFeetPushAtLeastKappaTimesTheWeight) {
   // A trot started with a 0.6 m/s sideways velocity: keeping the ZMP on the diagonal support
   // lines is cheapest by unloading the feet, since the ZMP rows scale with the normal force.
@@ -195,7 +235,8 @@ TEST(MotionPlanner, StanceFeetPushAtLeastKappaTimesTheWeight) {
       segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
     }
     double lowest = std::numeric_limits<double>::infinity();
-    for (const Sample& sample : sampleHorizon(segments, config.sample_interval)) {
+    for (const Sample& sample :
+         sampleHorizon(segments, config.sample_interval, config.zmp_sample_interval)) {
       const double t = r.trajectory.startTime() + sample.t;
       lowest = std::min(lowest, r.trajectory.evaluate(t).acceleration(kZ));
     }
@@ -241,7 +282,7 @@ TEST(MotionPlanner, ReturnedSplinesAreC2AndBallisticInFlight) {
 
 TEST(MotionPlanner, WarmStartCutsIterations) {
   // The second tick, 20 ms later, with the robot on the plan: starting the SQP from the
-  // time-shifted previous plan needs fewer iterations than starting from the regularizer, and
+  // time-shifted previous plan needs no more iterations than starting from the regularizer, and
   // both reach the same optimum.
   for (const test::GaitSpec& gait : {test::trot(), test::dynamicLateralWalk()}) {
     const test::Scenario first = test::makeScenario(gait, test::flat(), 0.0);

@@ -36,6 +36,16 @@ void positive(YamlSection& s, const std::string& key, double& value) {
   if (!(value > 0.0)) s.fail(key, "must be > 0");
 }
 
+// The finest sample grids accepted: a 4 s horizon then has 400 cost samples and 800 ZMP
+// samples, a QP that still fits in memory and solves in seconds, where 1e-9 s would not.
+constexpr double kMinSampleInterval = 0.01;      // s
+constexpr double kMinZmpSampleInterval = 0.005;  // s
+
+void atLeast(YamlSection& s, const std::string& key, double& value, double least) {
+  s.read(key, value);
+  if (!(value >= least)) s.fail(key, "must be >= " + std::to_string(least).substr(0, 5) + " s");
+}
+
 void nonNegative(YamlSection& s, const std::string& key, double& value) {
   s.read(key, value);
   if (!(value >= 0.0)) s.fail(key, "must be >= 0");
@@ -55,7 +65,8 @@ void readConfig(const std::string& path, PlanSettings& settings) {
   YamlSection horizon = root.section("horizon");
   positive(horizon, "max_segment_duration", c.max_segment_duration);
   nonNegative(horizon, "min_phase_duration", c.min_phase_duration);
-  positive(horizon, "sample_interval", c.sample_interval);
+  atLeast(horizon, "sample_interval", c.sample_interval, kMinSampleInterval);
+  atLeast(horizon, "zmp_sample_interval", c.zmp_sample_interval, kMinZmpSampleInterval);
   horizon.finish();
 
   YamlSection costs = root.section("costs");

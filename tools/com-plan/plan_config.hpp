@@ -2,7 +2,7 @@
 // com-plan --config FILE: every MotionConfig parameter of lib/motion that no flag sets, from
 // YAML, each key optional, every default as in lib/motion and com-plan(1), CONFIGURATION:
 //
-//   horizon:     {max_segment_duration, min_phase_duration, sample_interval}
+//   horizon:     {max_segment_duration, min_phase_duration, sample_interval, zmp_sample_interval}
 //   costs:       {acceleration: DOFS, previous: {position: DOFS, velocity: DOFS}, initial: ...,
 //                 initial_blend, final: ..., regularizer: ...}
 //   constraints: {final_box: DOFS, regularizer_slack_linear, regularizer_slack_quadratic,
