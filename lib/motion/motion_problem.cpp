@@ -80,7 +80,37 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
     supportHalfPlanes(phase.polygon, data.plane, config_.zmp_margin + config_.zmp_sample_margin,
                       data.half_planes, vertex_scratch_);
     data.soft = phase.polygon.size() < 3;
+    data.base_half_planes = static_cast<int>(data.half_planes.size());
+    if (data.soft && config_.zmp_line_band > 0.0) {
+      // The band: each softened side row again, hard, moved out by the band (Eq. 4.21 with a
+      // negative margin), so the penalty centres the ZMP and the band bounds it.
+      for (int h = 0; h < data.base_half_planes; ++h) {
+        ZmpHalfPlane band = data.half_planes[h];
+        band.c += config_.zmp_line_band;
+        data.half_planes.push_back(band);
+      }
+    }
     t_phase += phase.duration;
+  }
+  // A polygon's edge that is a neighbouring phase's support line gets no margin: the ZMP is
+  // continuous, so at the switch it must be on that line (within the band), where the margin
+  // would keep it zmp_margin inside. In the lateral walk the triangle's margin and the line's
+  // penalty met there, and the ZMP was 2-8 cm off the line 10-30 ms into every two-foot phase.
+  const double polygon_margin = config_.zmp_margin + config_.zmp_sample_margin;
+  for (std::size_t p = 0; p < input_.phases.size(); ++p) {
+    if (input_.phases[p].polygon.size() < 3) continue;
+    PhaseData& data = phases_[p];
+    for (const std::size_t q : {p - 1, p + 1}) {
+      if (q >= input_.phases.size() || input_.phases[q].polygon.size() != 2) continue;
+      for (ZmpHalfPlane& hp : data.half_planes) {
+        bool on_edge = true;
+        for (const Vector3& x : input_.phases[q].polygon) {
+          on_edge =
+              on_edge && std::abs(hp.d.dot(x - data.plane.origin) + hp.c + polygon_margin) < 1e-4;
+        }
+        if (on_edge) hp.c += polygon_margin;
+      }
+    }
   }
 
   buildParameterization();
@@ -348,10 +378,12 @@ void MotionProblem::buildRows() {
     const PhaseData& phase = phases_[p];
     const int n_half = static_cast<int>(phase.half_planes.size());
     for (int h = 0; h < n_half; ++h) {
-      // Line: [side, -side, cap, cap]; point: [t1, -t1, t2, -t2] (supportHalfPlanes). The
-      // negated sides are covered by their two-sided partner.
-      const bool point = n_half == 4 && input_.phases[p].polygon.size() == 1;
-      if (phase.soft && (h == 1 || (point && h == 3))) continue;
+      // Line: [side, -side, cap, cap]; point: [t1, -t1, t2, -t2] (supportHalfPlanes), then the
+      // hard band rows. The negated sides are covered by their two-sided partner.
+      const bool band = h >= phase.base_half_planes;
+      const bool point = input_.phases[p].polygon.size() == 1;
+      if (band && !point && h >= phase.base_half_planes + 2) continue;  // a line's caps again
+      if (!band && phase.soft && (h == 1 || (point && h == 3))) continue;
       InequalityRow r;
       r.type = RowType::kZmp;
       r.sample = j;
@@ -359,7 +391,7 @@ void MotionProblem::buildRows() {
       r.item = h;
       // A line's end caps stay hard: the ZMP can always stay between the two feet, and a
       // one-sided penalty would have a kink the SQP's Gauss-Newton model does not see.
-      r.two_sided = phase.soft && (h == 0 || (point && h == 2));
+      r.two_sided = !band && phase.soft && (h == 0 || (point && h == 2));
       // The weight is per cost-grid sample, spread over the finer ZMP grid: the penalty
       // approximates the same time integral whatever the grid (and the Hessian's conditioning
       // does not grow with it).

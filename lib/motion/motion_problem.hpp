@@ -131,7 +131,8 @@ class MotionProblem {
   };
   struct PhaseData {
     SupportPlane plane;
-    std::vector<ZmpHalfPlane> half_planes;
+    std::vector<ZmpHalfPlane> half_planes;  // supportHalfPlanes', then a soft phase's band rows
+    int base_half_planes = 0;
     bool soft = false;
   };
 

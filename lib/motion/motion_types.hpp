@@ -132,7 +132,11 @@ struct MotionConfig {
   // rules out plans that pull on the ground.
   double min_normal_force = 0.1;
   // Softened rows add weight * max(0, -h)^2 (h in m for the ZMP, m^2 for the kinematics).
-  double zmp_soft_weight = 1e4;    // line and point support (4.2.5)
+  double zmp_soft_weight = 1e4;  // line and point support (4.2.5)
+  // m: the ZMP of a line or point support within this distance of it at the ZMP samples, hard
+  // (the softened rows' band; 0: none, the penalty alone). Half the report's 1 cm, which it
+  // checks at 10 ms and on its own plane.
+  double zmp_line_band = 0.005;
   int kinematic_soft_samples = 2;  // first samples with softened limits (4.3.3)
   // Extra inward margins at the samples, so that the limits also hold between samples.
   // m: [d_min + m, d_max - m] at the samples. 20 mm, not the 3 mm that only covers the

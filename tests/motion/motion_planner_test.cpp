@@ -214,6 +214,53 @@ TEST(MotionPlanner, TrotZmpStaysOnTheDiagonalBetweenSamples) {
   }
 }
 
+TEST(MotionPlanner, LateralWalkZmpStaysInTheLineBandAtTheSamples) {
+  // The dynamic lateral walk alternates triangles and two-foot lines. With a penalty too weak
+  // to centre it, at every ZMP sample of a line phase (the planner's own grid over the returned
+  // segments) the ZMP (Eq. 4.19-4.20 with L_dot) is within zmp_line_band of the line, and
+  // without the band (0) it is not: the band binds.
+  const test::GaitSpec gait = test::dynamicLateralWalk();
+  test::Scenario s = test::makeScenario(gait);
+  s.input.zeta_dot(kY) += 0.3;  // pushed sideways: the supports must catch it
+  const auto farthestOffTheLine = [&](double band) {
+    MotionConfig config = test::configFor(gait);
+    config.zmp_line_band = band;
+    config.zmp_soft_weight =
+        1e-2;  // a penalty too weak to centre the ZMP: the band alone bounds it
+    MotionPlanner planner(s.robot.model, config);
+    const MotionResult r = planner.plan(s.input);
+    EXPECT_EQ(r.solve.status, SolveStatus::kOptimal) << "band " << band;
+    std::vector<Segment> segments;
+    for (const QuinticSegment& q : r.trajectory.segments()) {
+      segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
+    }
+    double farthest = 0.0;
+    for (const Sample& sample :
+         sampleHorizon(segments, config.sample_interval, config.zmp_sample_interval)) {
+      const double t = r.trajectory.startTime() + sample.t;
+      for (const PlannedSupport& sup : r.support) {
+        // Inside the phase only: at a switch the sample belongs to both phases.
+        if (sup.vertices.size() != 2 || !(sup.start + 1e-9 < t && t < sup.end - 1e-9)) continue;
+        const MotionState st = r.trajectory.evaluate(t);
+        const AngularMomentumRate L =
+            angularMomentumRate(s.robot.model.inertia, st.position.tail<3>(), st.velocity.tail<3>(),
+                                st.acceleration.tail<3>());
+        const Vector3 zmp = zmpPosition(SupportPlane{}, st, L.value, s.robot.model.mass);
+        const Vector3 e = (sup.vertices[1] - sup.vertices[0]).normalized();
+        farthest =
+            std::max(farthest, std::abs(Vector3(-e.y(), e.x(), 0.0).dot(zmp - sup.vertices[0])));
+      }
+    }
+    return farthest;
+  };
+  const double with_band = farthestOffTheLine(0.005);
+  const double without = farthestOffTheLine(0.0);
+  std::printf("lateral walk: ZMP at most %.4f m off the line with a 5 mm band, %.4f m without\n",
+              with_band, without);
+  EXPECT_LE(with_band, 0.005 + 1e-6);
+  EXPECT_GT(without, 0.01);
+}
+
 TEST(MotionPlanner, StanceFeetPushAtLeastKappaTimesTheWeight) {
   // A trot started with a 0.6 m/s sideways velocity: keeping the ZMP on the diagonal support
   // lines is cheapest by unloading the feet, since the ZMP rows scale with the normal force.

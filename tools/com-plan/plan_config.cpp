@@ -86,6 +86,7 @@ void readConfig(const std::string& path, PlanSettings& settings) {
   nonNegative(constraints, "min_normal_force", c.min_normal_force);
   nonNegative(constraints, "zmp_sample_margin", c.zmp_sample_margin);
   positive(constraints, "zmp_soft_weight", c.zmp_soft_weight);
+  nonNegative(constraints, "zmp_line_band", c.zmp_line_band);
   constraints.read("kinematic_soft_samples", c.kinematic_soft_samples);
   if (c.kinematic_soft_samples < 0) constraints.fail("kinematic_soft_samples", "must be >= 0");
   positive(constraints, "kinematic_soft_weight", c.kinematic_soft_weight);
