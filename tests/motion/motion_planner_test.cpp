@@ -59,6 +59,16 @@ TEST(MotionPlanner, SqpAgreesWithSlsqpOnEveryGait) {
 namespace stride::motion {
 namespace {
 
+// The segments of a returned plan, relative to its start: what sampleHorizon needs to place
+// the planner's own samples on it.
+std::vector<Segment> planSegments(const MotionResult& r) {
+  std::vector<Segment> segments;
+  for (const QuinticSegment& q : r.trajectory.segments()) {
+    segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
+  }
+  return segments;
+}
+
 // Signed distances of p to the edges of a CCW polygon (flat ground).
 double minEdgeDistance(const std::vector<Vector3>& poly, const Vector3& p) {
   double d = 1e9;
@@ -225,15 +235,12 @@ TEST(MotionPlanner, LateralWalkZmpStaysInTheLineBandAtTheSamples) {
   const auto farthestOffTheLine = [&](double band) {
     MotionConfig config = test::configFor(gait);
     config.zmp_line_band = band;
-    config.zmp_soft_weight =
-        1e-2;  // a penalty too weak to centre the ZMP: the band alone bounds it
+    // A penalty too weak to centre the ZMP: the band alone bounds it.
+    config.zmp_soft_weight = 1e-2;
     MotionPlanner planner(s.robot.model, config);
     const MotionResult r = planner.plan(s.input);
     EXPECT_EQ(r.solve.status, SolveStatus::kOptimal) << "band " << band;
-    std::vector<Segment> segments;
-    for (const QuinticSegment& q : r.trajectory.segments()) {
-      segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
-    }
+    const std::vector<Segment> segments = planSegments(r);
     double farthest = 0.0;
     for (const Sample& sample :
          sampleHorizon(segments, config.sample_interval, config.zmp_sample_interval)) {
@@ -277,10 +284,7 @@ TEST(MotionPlanner, StanceFeetPushAtLeastKappaTimesTheWeight) {
     MotionPlanner planner(s.robot.model, config);
     const MotionResult r = planner.plan(s.input);
     EXPECT_EQ(r.solve.status, SolveStatus::kOptimal) << "kappa " << kappa;
-    std::vector<Segment> segments;
-    for (const QuinticSegment& q : r.trajectory.segments()) {
-      segments.push_back({q.start - r.trajectory.startTime(), q.duration, 0, false});
-    }
+    const std::vector<Segment> segments = planSegments(r);
     double lowest = std::numeric_limits<double>::infinity();
     for (const Sample& sample :
          sampleHorizon(segments, config.sample_interval, config.zmp_sample_interval)) {
