@@ -83,8 +83,11 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
     data.base_half_planes = static_cast<int>(data.half_planes.size());
     if (data.soft && config_.zmp_line_band > 0.0) {
       // The band: each softened side row again, hard, moved out by the band (Eq. 4.21 with a
-      // negative margin), so the penalty centres the ZMP and the band bounds it.
-      for (int h = 0; h < data.base_half_planes; ++h) {
+      // negative margin), so the penalty centres the ZMP and the band bounds it. A line's sides
+      // are its first two rows (its caps stay hard as they are), a point's are all four.
+      const int sides =
+          phase.polygon.size() == 1 ? data.base_half_planes : std::min(2, data.base_half_planes);
+      for (int h = 0; h < sides; ++h) {
         ZmpHalfPlane band = data.half_planes[h];
         band.c += config_.zmp_line_band;
         data.half_planes.push_back(band);
@@ -382,7 +385,6 @@ void MotionProblem::buildRows() {
       // hard band rows. The negated sides are covered by their two-sided partner.
       const bool band = h >= phase.base_half_planes;
       const bool point = input_.phases[p].polygon.size() == 1;
-      if (band && !point && h >= phase.base_half_planes + 2) continue;  // a line's caps again
       if (!band && phase.soft && (h == 1 || (point && h == 3))) continue;
       InequalityRow r;
       r.type = RowType::kZmp;
