@@ -60,7 +60,11 @@ void MotionProblem::build(const MotionInput& input, const MotionModel& model,
   L_dot_.resize(ns);
   for (int j = 0; j < ns; ++j) {
     for (int q = 0; q < 3; ++q) basis_[j][q] = splineBasis(samples_[j].t_local, q);
-    reference_[j] = regularizer_.path.evaluate(input_.time + samples_[j].t);
+    // The regularizer at the cost grid only (its costs, slack rows and translational leg
+    // limits); the ZMP-only samples never read it.
+    if (samples_[j].cost || samples_[j].kinematic) {
+      reference_[j] = regularizer_.path.evaluate(input_.time + samples_[j].t);
+    }
   }
   alpha_.resize(segments_.size());
 
