@@ -547,6 +547,21 @@ TEST(HostileBounds, ComPlanRatesFitATickCount) {
                 "--rate must be 0 (every tick) or >= 0.01 Hz");
 }
 
+TEST(HostileBounds, ComPlanSampleGridsHaveAFloor) {
+  // A 1e-9 s sample interval would make a plan of billions of rows; the grids have a floor, and
+  // the line band cannot be negative.
+  test::ScratchDir dir;
+  writeFile(dir.file("zmp.yaml"), "horizon:\n  zmp_sample_interval: 1e-9\n");
+  expectRefused(runTool({COM_PLAN_BINARY, "--config", dir.file("zmp.yaml")}, "", Stdout::Capture),
+                64, "horizon.zmp_sample_interval: must be >= 0.005 s");
+  writeFile(dir.file("cost.yaml"), "horizon:\n  sample_interval: 1e-9\n");
+  expectRefused(runTool({COM_PLAN_BINARY, "--config", dir.file("cost.yaml")}, "", Stdout::Capture),
+                64, "horizon.sample_interval: must be >= 0.010 s");
+  writeFile(dir.file("band.yaml"), "constraints:\n  zmp_line_band: -1\n");
+  expectRefused(runTool({COM_PLAN_BINARY, "--config", dir.file("band.yaml")}, "", Stdout::Capture),
+                64, "constraints.zmp_line_band: must be >= 0");
+}
+
 TEST(HostileBounds, NaNInAToolConfigIsAUsageError) {
   test::ScratchDir dir;
   writeFile(dir.file("nan.yaml"), "fusion:\n  min_variance: .nan\n");
